@@ -1,0 +1,23 @@
+# Couette flow, Morris, Fox & Zhu (1997) sec. 3.1.
+# Plates at y = 0 and y = L, periodic in x, fluid at rest at t = 0; the upper
+# plate moves at V0 along x from t = 0.
+case: couette
+fluid:
+  nu: 1.0e-6            # m^2/s
+  rho0: 1000.0          # kg/m^3
+geometry:
+  width: 1.0e-3         # L, m
+  particles_across: 50
+  lattice: square
+forcing:
+  wall_velocity: 1.25e-5  # V0, m/s
+sph:
+  pressure_gradient: asymmetric
+  # sound_speed absent: Morris's rule with density_variation
+  density_variation: 0.01
+  h_over_dx: 1.5
+  kernel: quintic
+  density: summation
+  wall: adami
+time:
+  t_end: 1.5            # s, steady state

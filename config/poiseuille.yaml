@@ -1,0 +1,23 @@
+# Plane Poiseuille flow, Morris, Fox & Zhu (1997) sec. 3.2.
+# Plates at y = 0 and y = L, periodic in x, fluid at rest at t = 0,
+# driven by body force F along x. Peak velocity F L^2 / (8 nu) = 1.25e-5 m/s.
+case: poiseuille
+fluid:
+  nu: 1.0e-6          # m^2/s
+  rho0: 1000.0        # kg/m^3
+geometry:
+  width: 1.0e-3       # L, m
+  particles_across: 50
+  lattice: square
+forcing:
+  body_force: 1.0e-4  # F, m/s^2
+sph:
+  pressure_gradient: asymmetric
+  # sound_speed absent: Morris's rule with density_variation -> c = 3.16e-3 m/s
+  density_variation: 0.01
+  h_over_dx: 1.5
+  kernel: quintic
+  density: summation
+  wall: adami
+time:
+  t_end: 1.5          # s, steady state

@@ -1,0 +1,236 @@
+#include "solver_node/solver_node.hpp"
+
+#include "node/shutdown.hpp"
+
+#include <sphlcm/version.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <unistd.h>
+
+namespace solver {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+int64_t make_run_id() {
+  std::random_device rd;
+  const uint64_t r = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid());
+  return static_cast<int64_t>(r & 0x7fffffffffffffffULL);
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (!std::isfinite(s) || s < 0) return "?";
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else std::snprintf(buf, sizeof buf, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+  return buf;
+}
+}  // namespace
+
+SolverNode::SolverNode(const sph::Config& config, SolverOptions options)
+    : options_(std::move(options)),
+      sim_(config),
+      runtime_("solver_node", options_.node),
+      run_id_(make_run_id()),
+      start_utime_(node::now_utime()),
+      config_yaml_(sim_.config().to_yaml()) {
+  runtime_.set_run_id(run_id_);
+  const int chunk = sim_.config().output.chunk_particles;
+  chunk_.run_id = run_id_;
+  for (auto* v : {&chunk_.x, &chunk_.y, &chunk_.u, &chunk_.v, &chunk_.rho, &chunk_.p}) v->reserve(chunk);
+  chunk_.kind.reserve(chunk);
+}
+
+double SolverNode::wall_seconds() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+void SolverNode::publish_run_info() {
+  sphlcm::run_info_t info;
+  info.utime = node::now_utime();
+  info.run_id = run_id_;
+  info.start_utime = start_utime_;
+  info.case_name = sph::to_string(sim_.config().case_kind);
+  info.pressure_gradient = sph::to_string(sim_.config().sph.pressure_gradient);
+  info.config_yaml = config_yaml_;
+  info.version = sphlcm::kVersion;
+  info.particles = sim_.particles().size();
+  info.fluid_particles = sim_.particles().fluid;
+  runtime_.lcm().publish(runtime_.channel(node::channel::kRunInfo), &info);
+  last_info_ = Clock::now();
+}
+
+void SolverNode::publish_state() {
+  const sph::Particles& P = sim_.particles();
+  const int n = P.size(), per = sim_.config().output.chunk_particles;
+  const int count = (n + per - 1) / per;
+  chunk_.utime = node::now_utime();
+  chunk_.step = sim_.step();
+  chunk_.t = sim_.time();
+  chunk_.chunk_count = count;
+  chunk_.total_particles = n;
+  const std::string ch = runtime_.channel(node::channel::kState);
+  for (int c = 0; c < count; ++c) {
+    const int lo = c * per, k = std::min(per, n - lo);
+    chunk_.chunk_index = c;
+    chunk_.particle_offset = lo;
+    chunk_.n = k;
+    chunk_.kind.resize(k);
+    for (int i = 0; i < k; ++i) chunk_.kind[i] = static_cast<int8_t>(P.kind(lo + i));
+    auto copy = [&](std::vector<double>& dst, const Eigen::ArrayXd& src) {
+      dst.assign(src.data() + lo, src.data() + lo + k);
+    };
+    copy(chunk_.x, P.x);
+    copy(chunk_.y, P.y);
+    copy(chunk_.u, P.u);
+    copy(chunk_.v, P.v);
+    copy(chunk_.rho, P.rho);
+    copy(chunk_.p, P.p);
+    runtime_.lcm().publish(ch, &chunk_);
+  }
+}
+
+void SolverNode::publish_diagnostics(const sph::Diagnostics& d) {
+  const auto now = Clock::now();
+  const long steps = sim_.step() - rate_mark_step_;
+  if (steps > 0) {
+    const double wall = std::chrono::duration<double>(now - rate_mark_).count();
+    step_wall_ = wall / steps;
+    particle_steps_per_s_ = wall > 0 ? steps * double(sim_.particles().size()) / wall : 0.0;
+  }
+  rate_mark_ = now;
+  rate_mark_step_ = sim_.step();
+
+  sphlcm::diagnostics_t m;
+  m.utime = node::now_utime();
+  m.run_id = run_id_;
+  m.step = sim_.step();
+  m.t = sim_.time();
+  m.t_end = sim_.config().time.t_end;
+  m.dt = sim_.last_dt();
+  m.kinetic_energy = d.kinetic_energy;
+  m.max_speed = d.max_speed;
+  m.rho_min = d.rho_min;
+  m.rho_max = d.rho_max;
+  m.max_density_variation = d.max_density_variation;
+  m.residual_mean = d.residual_mean;
+  m.residual_max = d.residual_max;
+  m.wall_time_per_step = step_wall_;
+  m.particle_steps_per_s = particle_steps_per_s_;
+  runtime_.lcm().publish(runtime_.channel(node::channel::kDiagnostics), &m);
+}
+
+void SolverNode::print_progress(bool force) {
+  if (!options_.progress) return;
+  const auto now = Clock::now();
+  if (!force && std::chrono::duration<double>(now - last_progress_).count() <
+                    sim_.config().output.progress_period)
+    return;
+  last_progress_ = now;
+  const double t = sim_.time(), t_end = sim_.config().time.t_end, wall = wall_seconds();
+  const double eta = t > 0 ? wall * (t_end - t) / t : NAN;
+  std::fprintf(stderr, "solver_node: step %ld  t %.4g / %.4g s (%.0f%%)  wall %s  ETA %s\n",
+               sim_.step(), t, t_end, 100.0 * t / t_end, format_duration(wall).c_str(),
+               format_duration(eta).c_str());
+}
+
+bool SolverNode::diverged(const sph::Diagnostics& d) const {
+  return !d.finite || d.max_density_variation > sim_.config().limits.max_density_variation;
+}
+
+nlohmann::json SolverNode::summary(const std::string& status) const {
+  const sph::Config& c = sim_.config();
+  const double wall = wall_seconds();
+  const sph::Diagnostics d = sim_.diagnostics();
+  nlohmann::json j;
+  j["status"] = status;
+  j["run_id"] = run_id_;
+  j["case"] = sph::to_string(c.case_kind);
+  j["formulation"] = sph::to_string(c.sph.pressure_gradient);
+  j["kernel"] = sph::to_string(c.sph.kernel);
+  j["wall"] = sph::to_string(c.sph.wall);
+  j["density"] = sph::to_string(c.sph.density);
+  j["lattice"] = sph::to_string(c.geometry.lattice);
+  j["sound_speed"] = sim_.sound_speed();
+  j["h_over_dx"] = c.sph.h_over_dx;
+  j["particles_across"] = c.geometry.particles_across;
+  j["particles"] = sim_.particles().size();
+  j["fluid_particles"] = sim_.particles().fluid;
+  j["steps"] = sim_.step();
+  j["t"] = sim_.time();
+  j["t_end"] = c.time.t_end;
+  j["wall_s"] = wall;
+  j["particle_steps_per_s"] = wall > 0 ? sim_.step() * double(sim_.particles().size()) / wall : 0.0;
+  j["max_density_variation"] = d.max_density_variation;
+  j["residual_mean"] = d.residual_mean;
+  j["residual_max"] = d.residual_max;
+  if (auto profile = sim_.profile()) {
+    const auto e = sph::profile_errors(*profile);
+    j["l2_rel"] = e.l2_rel;
+    j["linf_rel"] = e.linf_rel;
+    j["profile_bins"] = e.bins;
+  }
+  return j;
+}
+
+void SolverNode::write_summary(const std::string& status) const {
+  if (options_.summary_json.empty()) return;
+  // Write beside the target and rename, so a reader never sees half a file.
+  const std::string tmp = options_.summary_json + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << summary(status).dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), options_.summary_json.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + options_.summary_json);
+}
+
+int SolverNode::run() {
+  const sph::OutputConfig& out = sim_.config().output;
+  start_ = rate_mark_ = last_progress_ = Clock::now();
+  runtime_.set_state(sphlcm::heartbeat_t::RUNNING, "stepping");
+  publish_run_info();
+  publish_state();
+  publish_diagnostics(sim_.diagnostics());
+
+  int code = kOk;
+  std::string status = "ok";
+  while (!sim_.finished()) {
+    if (node::stop_requested()) {
+      code = kInterrupted;
+      status = "interrupted";
+      break;
+    }
+    sim_.advance();
+    const sph::Diagnostics d = sim_.diagnostics();
+    const bool last = sim_.finished();
+    if (diverged(d)) {
+      code = kDiverged;
+      status = "diverged";
+      std::fprintf(stderr, "solver_node: diverged at step %ld, t = %g s (max |rho-rho0|/rho0 = %g)\n",
+                   sim_.step(), sim_.time(), d.max_density_variation);
+      break;
+    }
+    if (last || sim_.step() % out.state_every == 0) publish_state();
+    if (last || sim_.step() % out.diagnostics_every == 0) publish_diagnostics(d);
+    if (std::chrono::duration<double>(Clock::now() - last_info_).count() >= out.run_info_period)
+      publish_run_info();
+    runtime_.tick();
+    print_progress(false);
+  }
+  if (code != kOk) {  // keep the state where it stopped
+    publish_state();
+    publish_diagnostics(sim_.diagnostics());
+  }
+  publish_run_info();
+  print_progress(true);
+  write_summary(status);
+  runtime_.set_state(code == kOk ? sphlcm::heartbeat_t::DONE : sphlcm::heartbeat_t::ERROR, status);
+  return code;
+}
+
+}  // namespace solver

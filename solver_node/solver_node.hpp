@@ -1,0 +1,65 @@
+// solver_node: runs one SPH case and publishes run info, chunked particle
+// state and diagnostics over LCM; writes a summary JSON at the end.
+#pragma once
+
+#include "node/runtime.hpp"
+#include "sph/config.hpp"
+#include "sph/simulation.hpp"
+
+#include <sphlcm/diagnostics_t.hpp>
+#include <sphlcm/run_info_t.hpp>
+#include <sphlcm/state_chunk_t.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <string>
+
+namespace solver {
+
+// Exit codes of solver_node.
+enum ExitCode : int { kOk = 0, kInterrupted = 1, kBadConfig = 2, kDiverged = 3 };
+
+struct SolverOptions {
+  node::NodeOptions node;
+  std::string summary_json;  // where to write the summary; empty: nowhere
+  bool progress = true;      // progress lines on stderr
+};
+
+class SolverNode {
+ public:
+  // Throws sph::ConfigError for a config the case builder rejects.
+  SolverNode(const sph::Config& config, SolverOptions options);
+
+  // Runs to t_end (or a stop request, or divergence); returns the exit code.
+  int run();
+
+  const sph::Simulation& simulation() const { return sim_; }
+  int64_t run_id() const { return run_id_; }
+  // The summary of the run so far, as written to --summary-json.
+  nlohmann::json summary(const std::string& status) const;
+
+ private:
+  void publish_run_info();
+  void publish_state();
+  void publish_diagnostics(const sph::Diagnostics& d);
+  void print_progress(bool force);
+  bool diverged(const sph::Diagnostics& d) const;
+  void write_summary(const std::string& status) const;
+  double wall_seconds() const;
+
+  SolverOptions options_;
+  sph::Simulation sim_;
+  node::NodeRuntime runtime_;
+  int64_t run_id_;
+  int64_t start_utime_;
+  std::string config_yaml_;
+  std::chrono::steady_clock::time_point start_, last_info_, last_progress_;
+  // Rate over the steps since the last diagnostics message.
+  std::chrono::steady_clock::time_point rate_mark_;
+  long rate_mark_step_ = 0;
+  double step_wall_ = 0, particle_steps_per_s_ = 0;
+  sphlcm::state_chunk_t chunk_;  // reused: no allocation per snapshot
+};
+
+}  // namespace solver

@@ -1,0 +1,28 @@
+// The simulation box, periodic in x and optionally in y, with the minimum
+// image convention for pair separations.
+#pragma once
+
+#include <cmath>
+
+namespace sph {
+
+struct Box {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool periodic_x = true, periodic_y = false;
+
+  double lx() const { return x1 - x0; }
+  double ly() const { return y1 - y0; }
+
+  // Shortest separation vector under the periodic directions.
+  void min_image(double& dx, double& dy) const {
+    if (periodic_x) dx -= lx() * std::nearbyint(dx / lx());
+    if (periodic_y) dy -= ly() * std::nearbyint(dy / ly());
+  }
+  // Moves a position back into the box along periodic directions.
+  void wrap(double& x, double& y) const {
+    if (periodic_x) x -= lx() * std::floor((x - x0) / lx());
+    if (periodic_y) y -= ly() * std::floor((y - y0) / ly());
+  }
+};
+
+}  // namespace sph

@@ -1,0 +1,50 @@
+#include "sph/exact.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+namespace {
+constexpr int kMaxTerms = 200000;
+}
+
+double poiseuille_velocity(double y, double t, double F, double nu, double L) {
+  const double steady = F / (2.0 * nu) * y * (L - y);
+  const double scale = 4.0 * F * L * L / (nu * M_PI * M_PI * M_PI);
+  double sum = 0.0;
+  for (int n = 0; n < kMaxTerms; ++n) {
+    const double k = 2.0 * n + 1.0;
+    const double amp = std::exp(-k * k * M_PI * M_PI * nu * t / (L * L)) / (k * k * k);
+    sum += scale * amp * std::sin(k * M_PI * y / L);
+    if (amp < 1e-17) break;  // relative to the first term's amplitude
+  }
+  return steady - sum;
+}
+
+double couette_velocity(double y, double t, double V0, double nu, double L) {
+  double sum = 0.0;
+  for (int n = 1; n < kMaxTerms; ++n) {
+    const double decay = std::exp(-n * n * M_PI * M_PI * nu * t / (L * L));
+    const double amp = 2.0 * V0 / (n * M_PI);
+    sum += amp * ((n % 2) ? -1.0 : 1.0) * std::sin(n * M_PI * y / L) * decay;
+    if (amp * decay < 1e-17 * std::abs(V0)) break;
+  }
+  return V0 * y / L + sum;
+}
+
+std::optional<ChannelExact> ChannelExact::for_config(const Config& c) {
+  if (c.case_kind == CaseKind::CylinderLattice) return std::nullopt;
+  ChannelExact e;
+  e.kind_ = c.case_kind;
+  e.drive_ = c.case_kind == CaseKind::Poiseuille ? c.forcing.body_force : c.forcing.wall_velocity;
+  e.nu_ = c.fluid.nu;
+  e.width_ = c.geometry.width;
+  return e;
+}
+
+double ChannelExact::operator()(double y, double t) const {
+  return kind_ == CaseKind::Poiseuille ? poiseuille_velocity(y, t, drive_, nu_, width_)
+                                       : couette_velocity(y, t, drive_, nu_, width_);
+}
+
+}  // namespace sph

@@ -1,0 +1,35 @@
+// Exact transient solutions of the channel cases (physics.md sec. 2), as
+// Fourier series summed until the terms fall below round-off.
+#pragma once
+
+#include "sph/config.hpp"
+
+#include <optional>
+
+namespace sph {
+
+// Plane Poiseuille flow started from rest by body force F between plates
+// at y = 0 and y = L:
+//   u = F/(2 nu) y (L - y) - sum_{n>=0} 4 F L^2 / (nu pi^3 (2n+1)^3)
+//         sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t / L^2)
+double poiseuille_velocity(double y, double t, double F, double nu, double L);
+
+// Couette flow started from rest by the upper plate moving at V0:
+//   u = V0 y / L + sum_{n>=1} (2 V0 / (n pi)) (-1)^n sin(n pi y / L)
+//         exp(-n^2 pi^2 nu t / L^2)
+double couette_velocity(double y, double t, double V0, double nu, double L);
+
+// The exact u(y, t) of a channel case, with its parameters bound.
+class ChannelExact {
+ public:
+  // nullopt for cases without an exact solution.
+  static std::optional<ChannelExact> for_config(const Config& config);
+  double operator()(double y, double t) const;
+  double width() const { return width_; }
+
+ private:
+  CaseKind kind_ = CaseKind::Poiseuille;
+  double drive_ = 0, nu_ = 0, width_ = 0;
+};
+
+}  // namespace sph

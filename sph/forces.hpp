@@ -1,0 +1,50 @@
+// One evaluation of the SPH right-hand side: density (summation), pressure,
+// boundary values, then accelerations, density rates and the consistency
+// residual. The kernel, pressure-gradient formulation and wall treatment are
+// template parameters fixed once at setup (make_force_evaluator), so the pair
+// loop has no branch on any option. Each particle gathers from its neighbours
+// and writes only its own slots: OpenMP over particles, no atomics.
+#pragma once
+
+#include "sph/boundary.hpp"
+#include "sph/config.hpp"
+#include "sph/domain.hpp"
+#include "sph/eos.hpp"
+#include "sph/neighbor_grid.hpp"
+#include "sph/particles.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sph {
+
+// Physical parameters the pair loop needs, derived once from the config.
+struct ForceParams {
+  double h = 1.0;           // smoothing length [m]
+  double nu = 1.0;          // kinematic viscosity [m^2/s]
+  double rho0 = 1.0;        // reference density [kg/m^3]
+  double gx = 0, gy = 0;    // body force per unit mass [m/s^2]
+  double beta_max = 1.5;    // Morris wall cap [-]
+  Eos eos;
+  DensityMethod density = DensityMethod::Summation;
+};
+
+class ForceEvaluator {
+ public:
+  virtual ~ForceEvaluator() = default;
+  // Fills p, ax, ay, drho, residual (and rho for summation density, boundary
+  // values for the wall treatment) from positions, velocities and densities.
+  virtual void evaluate(Particles& particles, NeighborGrid& grid) const = 0;
+  // Kernel support radius [m].
+  virtual double support() const = 0;
+  // Kernel value at r, for diagnostics and tests.
+  virtual double kernel(double r) const = 0;
+};
+
+std::unique_ptr<ForceEvaluator> make_force_evaluator(const SphConfig& sph, const ForceParams& params,
+                                                     const Box& box, std::vector<Solid> solids);
+
+// Support radius / h of a kernel kind.
+double kernel_support_factor(KernelKind kind);
+
+}  // namespace sph

@@ -1,0 +1,80 @@
+#include "sph/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+namespace {
+ForceParams force_params(const Config& c, double h, double sound_speed) {
+  ForceParams p;
+  p.h = h;
+  p.nu = c.fluid.nu;
+  p.rho0 = c.fluid.rho0;
+  p.gx = c.forcing.body_force;
+  p.gy = 0.0;
+  p.beta_max = c.sph.beta_max;
+  p.eos = Eos{c.sph.eos, sound_speed * sound_speed, c.fluid.rho0, c.sph.background_pressure};
+  p.density = c.sph.density;
+  return p;
+}
+}  // namespace
+
+Simulation::Simulation(const Config& config)
+    : config_(config),
+      setup_(build_case(config)),
+      c_(config.resolved_sound_speed()),
+      integrator_(setup_.box, config.sph.density == DensityMethod::Continuity),
+      exact_(ChannelExact::for_config(config)) {
+  config_.sph.sound_speed = c_;  // the resolved config names the c in use
+  forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
+                                 setup_.solids);
+  grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support());
+  evaluate(setup_.particles);
+  if (config_.time.dt) {
+    const auto limits = time_step_limits(setup_.h, c_, config_.fluid.nu, max_accel_);
+    if (*config_.time.dt > limits.smallest())
+      throw ConfigError("time.dt: " + std::to_string(*config_.time.dt) +
+                        " s exceeds the stability limit " + std::to_string(limits.smallest()) +
+                        " s (min of 0.25 h/c, 0.25 sqrt(h/|f|), 0.125 h^2/nu)");
+  }
+}
+
+void Simulation::evaluate(Particles& P) {
+  forces_->evaluate(P, *grid_);
+  double amax2 = 0;
+  for (int a = 0; a < P.fluid; ++a) amax2 = std::max(amax2, P.ax[a] * P.ax[a] + P.ay[a] * P.ay[a]);
+  max_accel_ = std::sqrt(amax2);
+}
+
+double Simulation::next_dt() const {
+  double dt = config_.time.dt ? *config_.time.dt
+                              : time_step_limits(setup_.h, c_, config_.fluid.nu, max_accel_).smallest();
+  const double remaining = config_.time.t_end - t_;
+  // Land exactly on t_end, never leaving a sliver of a step.
+  if (dt >= remaining * (1.0 - 1e-9)) dt = remaining;
+  return dt;
+}
+
+void Simulation::advance() {
+  const double dt = next_dt();
+  integrator_.step(setup_.particles, dt, [this](Particles& P) { evaluate(P); });
+  last_dt_ = dt;
+  ++step_;
+  t_ = (config_.time.t_end - t_ == dt) ? config_.time.t_end : t_ + dt;
+}
+
+Diagnostics Simulation::diagnostics() const {
+  return compute_diagnostics(setup_.particles, config_.fluid.rho0);
+}
+
+std::optional<Profile> Simulation::profile() const {
+  if (!exact_) return std::nullopt;
+  const Particles& P = setup_.particles;
+  Profile p = bin_profile(P.fluid, P.y.data(), P.u.data(), nullptr, setup_.profile_lo,
+                          setup_.profile_hi, setup_.profile_bins);
+  apply_exact(p, *exact_, t_);
+  return p;
+}
+
+}  // namespace sph
