@@ -29,6 +29,12 @@ add_subdirectory(lcmtypes)
 add_subdirectory(sph)
 add_subdirectory(node)
 add_subdirectory(solver_node)
+# Each node/tool folder is optional while it is being built.
+foreach(dir monitor_node logger_node launcher tools)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 
 enable_testing()
 add_subdirectory(tests)

@@ -22,7 +22,7 @@ int64_t now_utime() {
 
 NodeRuntime::NodeRuntime(std::string name, const NodeOptions& options)
     : name_(std::move(name)), url_(resolve_lcm_url(options.lcm_url)), channels_(options.remaps) {
-  lcm_ = std::make_unique<lcm::LCM>(url_);
+  lcm_ = options.shared_lcm ? options.shared_lcm : std::make_shared<lcm::LCM>(url_);
   if (!lcm_->good()) throw std::runtime_error(name_ + ": cannot start LCM on " + url_);
   publish_heartbeat();
 }

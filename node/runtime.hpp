@@ -22,6 +22,9 @@ namespace node {
 struct NodeOptions {
   std::string lcm_url;               // --lcm-url; empty: $LCM_DEFAULT_URL or LCM's default
   std::vector<std::string> remaps;   // --remap FROM=TO
+  // In-process use (tests, composed nodes): share this handle instead of
+  // opening one from the URL; e.g. several nodes on one memq:// instance.
+  std::shared_ptr<lcm::LCM> shared_lcm;
 };
 
 // Adds --lcm-url and --remap to a node's command line.
@@ -53,7 +56,7 @@ class NodeRuntime {
   std::string name_;
   std::string url_;
   ChannelMap channels_;
-  std::unique_ptr<lcm::LCM> lcm_;
+  std::shared_ptr<lcm::LCM> lcm_;
   int8_t state_ = sphlcm::heartbeat_t::STARTING;
   std::string text_;
   int64_t run_id_ = 0;

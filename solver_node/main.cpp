@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "case file (YAML)")->required();
   app.add_option("--set", overrides, "override a config key, dotted.key=value (repeatable)");
   app.add_option("--summary-json", options.summary_json, "write the run's summary here");
+  app.add_option("--profile-csv", options.profile_csv, "write the final binned profile (channel cases)");
   app.add_flag("!--no-progress", options.progress, "no progress lines on stderr");
   node::add_common_options(app, options.node);
   try {

@@ -189,6 +189,24 @@ void SolverNode::write_summary(const std::string& status) const {
     throw std::runtime_error("cannot rename " + tmp + " to " + options_.summary_json);
 }
 
+void SolverNode::write_profile() const {
+  if (options_.profile_csv.empty()) return;
+  const auto profile = sim_.profile();
+  if (!profile) return;
+  const std::string tmp = options_.profile_csv + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out.precision(17);
+    out << "y_m,u_m_per_s,u_exact_m_per_s,particles\n";
+    for (size_t b = 0; b < profile->y.size(); ++b)
+      out << profile->y[b] << ',' << profile->u[b] << ',' << profile->u_exact[b] << ','
+          << profile->count[b] << '\n';
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), options_.profile_csv.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + options_.profile_csv);
+}
+
 int SolverNode::run() {
   const sph::OutputConfig& out = sim_.config().output;
   start_ = rate_mark_ = last_progress_ = Clock::now();
@@ -229,6 +247,7 @@ int SolverNode::run() {
   publish_run_info();
   print_progress(true);
   write_summary(status);
+  write_profile();
   runtime_.set_state(code == kOk ? sphlcm::heartbeat_t::DONE : sphlcm::heartbeat_t::ERROR, status);
   return code;
 }

@@ -23,6 +23,7 @@ enum ExitCode : int { kOk = 0, kInterrupted = 1, kBadConfig = 2, kDiverged = 3 }
 struct SolverOptions {
   node::NodeOptions node;
   std::string summary_json;  // where to write the summary; empty: nowhere
+  std::string profile_csv;   // where to write the final binned profile; empty: nowhere
   bool progress = true;      // progress lines on stderr
 };
 
@@ -46,6 +47,7 @@ class SolverNode {
   void print_progress(bool force);
   bool diverged(const sph::Diagnostics& d) const;
   void write_summary(const std::string& status) const;
+  void write_profile() const;
   double wall_seconds() const;
 
   SolverOptions options_;

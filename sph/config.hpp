@@ -85,6 +85,7 @@ struct SphConfig {
   DensityMethod density = DensityMethod::Summation;
   WallKind wall = WallKind::Adami;
   double beta_max = 1.5;              // cap of Morris's wall factor beta [-]
+  double viscosity_eta = 0.01;        // eta in the viscous term's |r|^2 + eta h^2 [-]
   EosKind eos = EosKind::Absolute;    // absolute: p = c^2 rho; relative: c^2 (rho - rho0) + p_b
   double background_pressure = 0.0;   // p_b of the relative EOS [Pa]
   template <class V> void visit(V& v) {
@@ -97,6 +98,7 @@ struct SphConfig {
     v.choice("density", density);
     v.choice("wall", wall);
     v.field("beta_max", beta_max, at_least(1.0));
+    v.field("viscosity_eta", viscosity_eta, between(1e-8, 1.0));
     v.choice("eos", eos);
     v.field("background_pressure", background_pressure, non_negative());
   }

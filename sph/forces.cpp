@@ -15,7 +15,7 @@ class PairLoop final : public ForceEvaluator {
  public:
   PairLoop(const ForceParams& params, const Box& box, std::vector<Solid> solids)
       : k_(params.h), prm_(params), box_(box), solids_(std::move(solids)),
-        eps_h2_(0.01 * params.h * params.h) {}
+        eps_h2_(params.viscosity_eta * params.h * params.h) {}
 
   double support() const override { return k_.support; }
   double kernel(double r) const override { return k_.w(r); }

@@ -25,6 +25,7 @@ struct ForceParams {
   double rho0 = 1.0;        // reference density [kg/m^3]
   double gx = 0, gy = 0;    // body force per unit mass [m/s^2]
   double beta_max = 1.5;    // Morris wall cap [-]
+  double viscosity_eta = 0.01;  // regularisation of the viscous term [-]
   Eos eos;
   DensityMethod density = DensityMethod::Summation;
 };

@@ -14,6 +14,7 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.gx = c.forcing.body_force;
   p.gy = 0.0;
   p.beta_max = c.sph.beta_max;
+  p.viscosity_eta = c.sph.viscosity_eta;
   p.eos = Eos{c.sph.eos, sound_speed * sound_speed, c.fluid.rho0, c.sph.background_pressure};
   p.density = c.sph.density;
   return p;
