@@ -75,9 +75,6 @@ CaseSetup build_channel(const Config& c) {
   s.box.periodic_y = false;
   s.box.y0 = -wall_rows * s.dy - 0.5 * s.dy;
   s.box.y1 = L + wall_rows * s.dy + 0.5 * s.dy;
-  s.profile_lo = 0;
-  s.profile_hi = L;
-  s.profile_bins = n;
   return s;
 }
 

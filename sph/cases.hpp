@@ -17,8 +17,6 @@ struct CaseSetup {
   double dx = 0;              // nearest-neighbour spacing of the initial lattice [m]
   double dy = 0;              // row spacing of the initial lattice [m]
   double h = 0;               // smoothing length h = h_over_dx * dx [m]
-  double profile_lo = 0, profile_hi = 0;  // y-range the profile is binned over [m]
-  int profile_bins = 0;       // bins across that range (one per fluid row)
 };
 
 // Throws ConfigError for a geometry it cannot build.

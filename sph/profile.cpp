@@ -5,6 +5,10 @@
 
 namespace sph {
 
+ProfileBinning channel_binning(const Config& c) {
+  return {0.0, c.geometry.width, c.geometry.particles_across};
+}
+
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,
                     double y_hi, int bins) {
   Profile p;

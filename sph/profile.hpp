@@ -25,6 +25,14 @@ struct ProfileErrors {
   int bins = 0;  // non-empty bins used
 };
 
+// Where a channel case's profile is binned: [0, width], one bin per fluid
+// row (bin width = row spacing).
+struct ProfileBinning {
+  double lo = 0, hi = 0;
+  int bins = 0;
+};
+ProfileBinning channel_binning(const Config& config);
+
 // Bins fluid particles (kind == 0, or all when kind is null) by y into
 // `bins` equal bins over [y_lo, y_hi], averaging u over x.
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,

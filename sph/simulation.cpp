@@ -72,8 +72,8 @@ Diagnostics Simulation::diagnostics() const {
 std::optional<Profile> Simulation::profile() const {
   if (!exact_) return std::nullopt;
   const Particles& P = setup_.particles;
-  Profile p = bin_profile(P.fluid, P.y.data(), P.u.data(), nullptr, setup_.profile_lo,
-                          setup_.profile_hi, setup_.profile_bins);
+  const ProfileBinning bins = channel_binning(config_);
+  Profile p = bin_profile(P.fluid, P.y.data(), P.u.data(), nullptr, bins.lo, bins.hi, bins.bins);
   apply_exact(p, *exact_, t_);
   return p;
 }
