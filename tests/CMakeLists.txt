@@ -15,7 +15,7 @@ function(sphlcm_test name)
 endfunction()
 
 foreach(dir sph node solver_node monitor_node logger_node launcher integration)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST SPHLCM_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -1,0 +1,153 @@
+#include "launcher/launch_file.hpp"
+
+#include "launcher/launch_error.hpp"
+#include "node/channels.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace launcher {
+
+const char* to_string(OutputMode mode) {
+  switch (mode) {
+    case OutputMode::Prefixed: return "prefixed";
+    case OutputMode::Terminal: return "terminal";
+    case OutputMode::Log: return "log";
+  }
+  return "?";
+}
+
+bool valid_node_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name == "launch") return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+const NodeEntry* LaunchFile::find(const std::string& name) const {
+  for (const auto& n : nodes)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+
+namespace {
+
+bool valid_env_name(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+OutputMode read_output(MapReader& r) {
+  const auto t = r.text("output");
+  if (!t) return OutputMode::Prefixed;
+  for (OutputMode m : {OutputMode::Prefixed, OutputMode::Terminal, OutputMode::Log})
+    if (t->value == to_string(m)) return m;
+  r.fail("output", "expected one of prefixed|terminal|log, got '" + t->value + "'");
+}
+
+NodePolicy read_policy(MapReader& r) {
+  NodePolicy p;
+  p.required = r.boolean("required").value_or(p.required);
+  p.wait_ready = r.boolean("wait_ready").value_or(p.wait_ready);
+  p.ready_timeout = r.number("ready_timeout", sph::positive()).value_or(p.ready_timeout);
+  p.output = read_output(r);
+  p.respawn = r.boolean("respawn").value_or(p.respawn);
+  p.respawn_delay = r.number("respawn_delay", sph::non_negative()).value_or(p.respawn_delay);
+  p.respawn_max = r.integer("respawn_max", sph::non_negative()).value_or(p.respawn_max);
+  p.stop_grace = r.number("stop_grace", sph::non_negative()).value_or(p.stop_grace);
+  if (p.required && p.respawn) r.fail("respawn", "a required node cannot respawn: its exit ends the launch");
+  return p;
+}
+
+NodeEntry read_node(const YAML::Node& n, const std::string& source, size_t index) {
+  NodeEntry e;
+  e.key = "nodes[" + std::to_string(index) + "]";
+  if (!n.IsMap()) throw LaunchError(where(source, e.key) + ": expected a map with name, exec, ...");
+  MapReader r(n, source, e.key);
+  const auto name = r.text("name");
+  if (!name) r.fail("name", "missing; every node needs a name");
+  if (!valid_node_name(name->value))
+    r.fail("name", "'" + name->value + "' is not a valid node name (letters, digits, _ and -; not 'launch')");
+  e.name = name->value;
+  const auto exec = r.text("exec");
+  if (!exec || exec->value.empty()) r.fail("exec", "missing; the program to run, e.g. solver_node");
+  e.exec = *exec;
+  e.params = r.text("params");
+  e.args = r.text_list("args").value_or(std::vector<Text>{});
+  e.remaps = r.text_map("remaps").value_or(e.remaps);
+  for (const auto& [from, to] : e.remaps) {
+    if (!node::valid_channel_name(from))
+      r.fail("remaps." + from, "'" + from + "' is not a channel name (UPPER_SNAKE, at most 63 characters)");
+    // TO may hold ${variables}; it is checked once they are expanded.
+    (void)to;
+  }
+  e.env = r.text_map("env").value_or(e.env);
+  for (const auto& [var, value] : e.env) {
+    (void)value;
+    if (!valid_env_name(var)) r.fail("env." + var, "'" + var + "' is not an environment variable name");
+  }
+  e.policy = read_policy(r);
+  r.finish();
+  return e;
+}
+
+}  // namespace
+
+LaunchFile parse_launch_file(const std::string& yaml_text, const std::string& source,
+                             const std::string& dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw LaunchError(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (root.IsNull()) throw LaunchError(source + ": the launch file is empty");
+  if (!root.IsMap()) throw LaunchError(source + ": expected a YAML map with 'run' and 'nodes' at the top");
+
+  LaunchFile f;
+  f.source = source;
+  f.dir = dir;
+  MapReader top(root, source, "");
+  if (const auto run = top.node("run")) {
+    if (!run->IsMap()) top.fail("run", "expected a map with root, name, config");
+    MapReader r(*run, source, "run");
+    f.root = r.text("root").value_or(Text{"runs", "run.root"});
+    f.name = r.text("name");
+    f.config = r.text("config");
+    r.finish();
+  } else {
+    f.root = {"runs", "run.root"};
+  }
+
+  const auto nodes = top.node("nodes");
+  if (!nodes) top.fail("nodes", "missing; list the nodes to start");
+  if (!nodes->IsSequence() || nodes->size() == 0) top.fail("nodes", "expected a non-empty list of nodes");
+  std::set<std::string> names;
+  for (size_t i = 0; i < nodes->size(); ++i) {
+    NodeEntry e = read_node((*nodes)[i], source, i);
+    if (!names.insert(e.name).second)
+      throw LaunchError(where(source, e.key + ".name") + ": a node named '" + e.name + "' already exists");
+    f.nodes.push_back(std::move(e));
+  }
+  top.finish();
+  return f;
+}
+
+LaunchFile load_launch_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LaunchError(path + ": cannot open the launch file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const fs::path abs = fs::absolute(path).lexically_normal();
+  LaunchFile f = parse_launch_file(text.str(), path, abs.parent_path().string());
+  f.path = abs.string();
+  return f;
+}
+
+}  // namespace launcher

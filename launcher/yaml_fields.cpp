@@ -1,0 +1,110 @@
+#include "launcher/yaml_fields.hpp"
+
+#include "launcher/launch_error.hpp"
+
+#include <algorithm>
+
+namespace launcher {
+
+std::string where(const std::string& source, const std::string& dotted) {
+  return source + ": key '" + dotted + "'";
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string source, std::string path)
+    : node_(node), source_(std::move(source)), path_(std::move(path)) {}
+
+std::string MapReader::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void MapReader::fail(const std::string& key, const std::string& what) const {
+  throw LaunchError(where(source_, key_path(key)) + ": " + what);
+}
+
+std::optional<YAML::Node> MapReader::find(const char* key) {
+  seen_.emplace_back(key);
+  const YAML::Node n = node_[key];
+  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  return n;
+}
+
+Text MapReader::scalar(const std::string& key, const YAML::Node& n) const {
+  if (!n.IsScalar()) fail(key, "expected a single value, not a list or map");
+  return {n.Scalar(), key_path(key)};
+}
+
+std::optional<Text> MapReader::text(const char* key) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  return scalar(key, *n);
+}
+
+std::optional<bool> MapReader::boolean(const char* key) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  bool value = false;
+  if (!n->IsScalar() || !YAML::convert<bool>::decode(*n, value))
+    fail(key, "expected true or false" + (n->IsScalar() ? ", got '" + n->Scalar() + "'" : ""));
+  return value;
+}
+
+std::optional<double> MapReader::number(const char* key, sph::Range range) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  double value = 0.0;
+  if (!n->IsScalar() || !YAML::convert<double>::decode(*n, value))
+    fail(key, "expected a number" + (n->IsScalar() ? ", got '" + n->Scalar() + "'" : ""));
+  if (!range.contains(value)) fail(key, "expected a value " + range.describe() + ", got " + n->Scalar());
+  return value;
+}
+
+std::optional<int> MapReader::integer(const char* key, sph::Range range) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  int value = 0;
+  if (!n->IsScalar() || !YAML::convert<int>::decode(*n, value))
+    fail(key, "expected an integer" + (n->IsScalar() ? ", got '" + n->Scalar() + "'" : ""));
+  if (!range.contains(value)) fail(key, "expected a value " + range.describe() + ", got " + n->Scalar());
+  return value;
+}
+
+std::optional<std::vector<Text>> MapReader::text_list(const char* key) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  if (!n->IsSequence()) fail(key, "expected a list, e.g. [a, b]");
+  std::vector<Text> out;
+  for (size_t i = 0; i < n->size(); ++i) {
+    const std::string item = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!(*n)[i].IsScalar()) fail(item, "expected a single value, not a list or map");
+    out.push_back({(*n)[i].Scalar(), key_path(item)});
+  }
+  return out;
+}
+
+std::optional<std::vector<std::pair<std::string, Text>>> MapReader::text_map(const char* key) {
+  const auto n = find(key);
+  if (!n) return std::nullopt;
+  if (!n->IsMap()) fail(key, "expected a map, e.g. {A: b}");
+  std::vector<std::pair<std::string, Text>> out;
+  for (const auto& kv : *n) {
+    const std::string name = kv.first.Scalar();
+    const std::string item = std::string(key) + "." + name;
+    if (!kv.second.IsScalar()) fail(item, "expected a single value, not a list or map");
+    out.emplace_back(name, Text{kv.second.Scalar(), key_path(item)});
+  }
+  return out;
+}
+
+std::optional<YAML::Node> MapReader::node(const char* key) { return find(key); }
+
+void MapReader::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) continue;
+    std::string known;
+    for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
+    fail(key, "unknown key (known here: " + known + ")");
+  }
+}
+
+}  // namespace launcher

@@ -1,0 +1,51 @@
+#include "logger_node/manifest.hpp"
+
+#include "logger_node/log_error.hpp"
+#include "logger_node/run_directory.hpp"
+
+#include <sphlcm/version.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+
+namespace logger {
+
+nlohmann::json Manifest::to_json() const {
+  nlohmann::json j;
+  j["run_id"] = run_id;
+  j["case"] = case_name;
+  j["formulation"] = formulation;
+  j["config"] = config_yaml;
+  j["version"] = version;
+  j["logger_version"] = sphlcm::kVersion;
+  j["log"] = kLogFileName;
+  j["start_utime"] = start_utime;
+  j["end_utime"] = end_utime;
+  j["status"] = status;
+  if (!error.empty()) j["error"] = error;
+  j["events"] = events;
+  nlohmann::json ch = nlohmann::json::object();
+  for (const auto& [name, c] : channels) ch[name] = {{"messages", c.messages}, {"bytes", c.bytes}};
+  j["channels"] = ch;
+  j["dropped"] = {{"buffer_overflow", buffer_overflow},
+                  {"state_chunks_missing", state_chunks_missing},
+                  {"incomplete_snapshots", snapshots_incomplete}};
+  j["snapshots_complete"] = snapshots_complete;
+  j["undecodable"] = undecodable;
+  return j;
+}
+
+void write_manifest(const Manifest& manifest, const std::filesystem::path& path) {
+  const std::string tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw io_error("create", tmp, errno ? errno : EIO);
+    out << manifest.to_json().dump(2) << "\n";
+    out.flush();
+    if (!out) throw io_error("write", tmp, errno ? errno : EIO);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw io_error("rename " + tmp + " to", path.string(), errno);
+}
+
+}  // namespace logger

@@ -1,0 +1,147 @@
+// monitor_node: follows one solver run over LCM, reassembles its chunked
+// state snapshots, measures them against the exact solution, publishes the
+// errors (monitor_result_t), shows them live and writes a summary at the end.
+#pragma once
+
+#include "monitor_node/live_display.hpp"
+#include "monitor_node/snapshot_assembler.hpp"
+#include "node/runtime.hpp"
+#include "sph/config.hpp"
+#include "sph/exact.hpp"
+#include "sph/profile.hpp"
+
+#include <sphlcm/diagnostics_t.hpp>
+#include <sphlcm/monitor_result_t.hpp>
+#include <sphlcm/state_chunk_t.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace monitor {
+
+// Exit codes of monitor_node.
+enum ExitCode : int { kOk = 0, kInterrupted = 1, kBadUsage = 2, kIncomplete = 3 };
+
+struct MonitorOptions {
+  node::NodeOptions node;
+  std::optional<int64_t> run_id;  // follow this run; default: the first run info heard
+  std::string summary_json;       // write the summary here at the end; empty: nowhere
+  std::string csv_dir;            // errors_vs_time.csv and final_profile.csv; empty: none
+  double timeout_s = 0;           // give up after this long without run info / progress; 0: never
+  double drain_s = 0.5;           // after the solver ends, keep handling this long [s]
+  size_t max_pending = 4;         // snapshots waiting for chunks at once
+  bool quiet = false;             // no live display
+};
+
+// One analysed snapshot. Profile errors are NaN without an exact solution.
+struct ErrorSample {
+  double t = 0;                      // [s]
+  int64_t step = 0;
+  double l2_rel = NAN, linf_rel = NAN;  // [-]
+  double max_density_variation = 0;  // max |rho - rho0| / rho0 over fluid [-]
+  double residual_mean = NAN, residual_max = NAN;  // diagnostics of this step, else the latest [-]
+};
+
+// Why run() returned.
+enum class EndReason { None, FinalSnapshot, SolverEnded, EndOfLog, Stopped, Timeout };
+const char* to_string(EndReason reason);
+
+// Channels the monitor listens on, for per-channel counters.
+enum class Input { State, Diagnostics, RunInfo, Heartbeat };
+inline constexpr size_t kInputs = 4;
+const char* to_string(Input input);
+
+struct Counters {
+  int64_t snapshots_complete = 0;
+  int64_t snapshots_incomplete = 0;
+  std::array<int64_t, kInputs> bad{};  // undecodable or inconsistent, per Input
+  int64_t foreign_run = 0;             // messages of another run id
+  int64_t before_run_info = 0;         // state / diagnostics before the run was known
+  int64_t duplicate_chunks = 0;
+  int64_t bad_total() const;
+};
+
+class MonitorNode {
+ public:
+  // Subscribes at once, so messages published after this are not missed
+  // (memq:// drops those with no subscriber). Throws std::runtime_error when
+  // LCM cannot start on the URL.
+  explicit MonitorNode(MonitorOptions options);
+  ~MonitorNode();
+  MonitorNode(const MonitorNode&) = delete;
+  MonitorNode& operator=(const MonitorNode&) = delete;
+
+  // Handles messages until the run ends (see EndReason), then writes the
+  // summary and CSV files; returns an ExitCode.
+  int run();
+
+  // "ok" (the snapshot at t_end was analysed), "interrupted" or "incomplete".
+  std::string status() const;
+  EndReason end_reason() const { return end_reason_; }
+  bool has_run() const { return run_.has_value(); }
+  std::optional<int64_t> run_id() const;
+  // The followed run's config, from its run info; null before.
+  const sph::Config* config() const { return run_ ? &run_->config : nullptr; }
+  const std::vector<ErrorSample>& series() const { return series_; }
+  // Binned profile of the last analysed snapshot (channel cases).
+  const std::optional<sph::Profile>& last_profile() const { return profile_; }
+  const std::optional<sphlcm::diagnostics_t>& last_diagnostics() const { return diagnostics_; }
+  const Counters& counters() const { return counters_; }
+  // As written to --summary-json.
+  nlohmann::json summary() const;
+
+ private:
+  struct Run {
+    int64_t id = 0;
+    sph::Config config;
+    int particles = 0;
+    std::optional<sph::ChannelExact> exact;
+    sph::ProfileBinning binning;
+    SnapshotAssembler assembler;
+  };
+  using Clock = std::chrono::steady_clock;
+
+  void on_state(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_diagnostics(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_run_info(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_heartbeat(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  // Runs a handler body; an exception must never escape into LCM.
+  template <class F> void guarded(Input input, F&& body);
+
+  void analyse(const Snapshot& snap);
+  void publish_result(const ErrorSample& sample);
+  bool is_final(double t) const;
+  void check_end();
+  void finish();
+  MonitorView view() const;
+  void write_outputs() const;
+
+  MonitorOptions options_;
+  node::NodeRuntime runtime_;
+  std::string monitor_channel_, run_info_channel_;
+  std::vector<lcm::Subscription*> subscriptions_;
+  LiveDisplay display_;
+
+  std::optional<Run> run_;
+  std::vector<ErrorSample> series_;
+  std::optional<sph::Profile> profile_;
+  std::optional<sphlcm::diagnostics_t> diagnostics_;
+  Counters counters_;
+  bool final_analysed_ = false;
+  int64_t final_step_ = 0;
+  std::optional<Clock::time_point> drain_until_;
+  Clock::time_point last_progress_;
+  EndReason end_reason_ = EndReason::None;
+
+  // Reused across messages: decode into these, no allocation per message.
+  sphlcm::state_chunk_t chunk_;
+  sphlcm::monitor_result_t result_;
+};
+
+}  // namespace monitor

@@ -1,0 +1,1 @@
+sphlcm_test(test_node_runtime SOURCES test_node_runtime.cpp LIBS node_runtime)

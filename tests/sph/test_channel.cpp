@@ -1,0 +1,44 @@
+// Channel flows at 20 particles across with the shipped defaults, against
+// the exact transient solutions. Morris (1997) reports about 2 % at 20.
+#include "channel_run.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+TEST(Channel, Poiseuille20AcrossSteady) {
+  const auto e = run_channel("poiseuille", {"geometry.particles_across=20"});
+  EXPECT_LT(e.linf_rel, 0.015);
+  EXPECT_LT(e.l2_rel, 0.02);
+}
+
+TEST(Channel, Poiseuille20AcrossEarly) {
+  // Measured 2.4 %: the early profile is flatter, so the wall slip weighs more.
+  const auto e = run_channel("poiseuille", {"geometry.particles_across=20", "time.t_end=0.05"});
+  EXPECT_LT(e.linf_rel, 0.03);
+}
+
+TEST(Channel, Couette20AcrossSteady) {
+  const auto e = run_channel("couette", {"geometry.particles_across=20"});
+  EXPECT_LT(e.linf_rel, 0.005);
+}
+
+TEST(Channel, Couette20AcrossEarly) {
+  const auto e = run_channel("couette", {"geometry.particles_across=20", "time.t_end=0.05"});
+  EXPECT_LT(e.linf_rel, 0.01);
+}
+
+TEST(Channel, MorrisWallRunsAndSlipsMoreThanAdami) {
+  const auto adami = run_channel("poiseuille", {"geometry.particles_across=20"});
+  const auto morris = run_channel("poiseuille", {"geometry.particles_across=20", "sph.wall=morris"});
+  EXPECT_LT(morris.linf_rel, 0.2);
+  EXPECT_GT(morris.linf_rel, adami.linf_rel);
+}
+
+TEST(Channel, HexagonalLatticeAndContinuityDensityRun) {
+  const auto e = run_channel("poiseuille", {"geometry.particles_across=20", "geometry.lattice=hexagonal",
+                                            "sph.density=continuity"});
+  EXPECT_LT(e.linf_rel, 0.03);
+}
+
+}  // namespace

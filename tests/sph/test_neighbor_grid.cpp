@@ -1,0 +1,58 @@
+// Cell-linked list against brute force, with periodic x and y.
+#include "sph/neighbor_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+namespace {
+
+using Pairs = std::set<std::pair<int, int>>;
+
+Pairs brute_force(const sph::Box& box, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, double rc) {
+  Pairs out;
+  for (int a = 0; a < x.size(); ++a)
+    for (int b = 0; b < x.size(); ++b) {
+      if (a == b) continue;
+      double dx = x[a] - x[b], dy = y[a] - y[b];
+      box.min_image(dx, dy);
+      if (dx * dx + dy * dy < rc * rc) out.insert({a, b});
+    }
+  return out;
+}
+
+void check(bool periodic_y) {
+  sph::Box box;
+  box.x0 = -1; box.x1 = 2.3; box.y0 = 0.5; box.y1 = 2.0;
+  box.periodic_x = true;
+  box.periodic_y = periodic_y;
+  const double rc = 0.31;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
+  const int n = 400;
+  Eigen::ArrayXd x(n), y(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+  sph::NeighborGrid grid(box, rc);
+  grid.build(x, y);
+  Pairs found;
+  for (int a = 0; a < n; ++a)
+    grid.for_each_neighbor(a, x, y, [&](int b, double dx, double dy, double r2) {
+      EXPECT_TRUE(found.insert({a, b}).second) << "pair visited twice";
+      EXPECT_NEAR(dx * dx + dy * dy, r2, 1e-15);
+    });
+  EXPECT_EQ(found, brute_force(box, x, y, rc));
+  EXPECT_GT(found.size(), 100u);
+}
+
+TEST(NeighborGrid, MatchesBruteForcePeriodicX) { check(false); }
+TEST(NeighborGrid, MatchesBruteForcePeriodicXY) { check(true); }
+
+TEST(NeighborGrid, RejectsPeriodicBoxShorterThanThreeSupports) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 1.0; box.y0 = 0; box.y1 = 1;
+  EXPECT_THROW(sph::NeighborGrid(box, 0.4), std::invalid_argument);
+}
+
+}  // namespace
