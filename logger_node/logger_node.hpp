@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace logger {
 
@@ -74,9 +75,9 @@ class LoggerNode {
   void open_log(const std::filesystem::path& dir);
   void write(const std::string& channel, const void* data, size_t size, int64_t utime);
   void track_state(const void* data, size_t size);
-  void housekeeping();
-  void update_manifest(bool final_update);
-  void drain();
+  // handleTimeout, rethrowing a handler's error; returns messages handled.
+  int handle(int timeout_ms);
+  void update_manifest();
   bool solver_finished_for_good() const;
   void fail(const LogError& error);
   std::string status_text() const;
@@ -85,6 +86,7 @@ class LoggerNode {
   node::NodeRuntime runtime_;
   std::string regex_;
   std::string state_channel_;
+  std::vector<lcm::Subscription*> subscriptions_;
   std::filesystem::path run_dir_;
   std::unique_ptr<EventLogWriter> writer_;
   PendingEvents pending_;
