@@ -41,7 +41,8 @@ void write_manifest(const Manifest& manifest, const std::filesystem::path& path)
   {
     std::ofstream out(tmp);
     if (!out) throw io_error("create", tmp, errno ? errno : EIO);
-    out << manifest.to_json().dump(2) << "\n";
+    // Strings come off the bus: replace invalid UTF-8 rather than throw.
+    out << manifest.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     out.flush();
     if (!out) throw io_error("write", tmp, errno ? errno : EIO);
   }

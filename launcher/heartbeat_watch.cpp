@@ -1,0 +1,59 @@
+#include "launcher/heartbeat_watch.hpp"
+
+#include "launcher/launch_error.hpp"
+
+#include <sphlcm/heartbeat_t.hpp>
+
+#include <set>
+#include <stdexcept>
+
+namespace launcher {
+
+namespace {
+std::string url_option(const std::string& url, const std::string& key) {
+  const auto q = url.find('?');
+  if (q == std::string::npos) return "";
+  const std::string opts = "&" + url.substr(q + 1) + "&";
+  const auto at = opts.find("&" + key + "=");
+  if (at == std::string::npos) return "";
+  const auto begin = at + key.size() + 2;
+  return opts.substr(begin, opts.find('&', begin) - begin);
+}
+}  // namespace
+
+void check_local_url(const std::string& url) {
+  if (url.rfind("udpm://", 0) == 0) {
+    const std::string ttl = url_option(url, "ttl");
+    if (!ttl.empty() && ttl != "0")
+      throw LaunchError("LCM URL " + url + ": ttl=" + ttl + " would leave this host; only ttl=0 is allowed");
+  } else if (url.rfind("tcpq://", 0) == 0) {
+    const std::string host = url.substr(7, url.find_first_of(":/?", 7) - 7);
+    if (host.rfind("127.", 0) != 0 && host != "localhost")
+      throw LaunchError("LCM URL " + url + ": only 127.0.0.0/8 hosts are allowed");
+  }
+}
+
+HeartbeatWatch::HeartbeatWatch(const std::string& url, const std::vector<std::string>& channels)
+    : url_(url), lcm_(std::make_unique<lcm::LCM>(url)) {
+  if (!lcm_->good()) throw std::runtime_error("cannot start LCM on " + url);
+  for (const auto& ch : std::set<std::string>(channels.begin(), channels.end()))
+    lcm_->subscribe(ch, &HeartbeatWatch::on_message, this);
+}
+
+void HeartbeatWatch::on_message(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  // Anything may be on the bus: a bad payload must not take the launcher down.
+  try {
+    sphlcm::heartbeat_t hb;
+    if (hb.decode(rbuf->data, 0, rbuf->data_size) < 0) return;
+    pending_.push_back({hb.node, hb.pid, hb.state, hb.text});
+  } catch (...) {
+  }
+}
+
+std::vector<Heartbeat> HeartbeatWatch::take() {
+  while (lcm_->handleTimeout(0) > 0) {
+  }
+  return std::exchange(pending_, {});
+}
+
+}  // namespace launcher

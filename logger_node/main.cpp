@@ -1,0 +1,42 @@
+#include "logger_node/logger_node.hpp"
+#include "node/shutdown.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphlcm logger_node: records a run's LCM channels into a standard event log"};
+  logger::LoggerOptions options;
+  app.add_option("--channels", options.channels,
+                 "LCM regex of channels to record (default: the run's channels after --remap)");
+  auto* run_dir = app.add_option("--run-dir", options.run_dir,
+                                 "record into DIR/run.lcmlog (created; an existing log is an error)");
+  app.add_option("--runs-root", options.runs_root,
+                 "without --run-dir: record into ROOT/<case>-<formulation>-<YYYYmmdd-HHMMSS>/")
+      ->capture_default_str()
+      ->excludes(run_dir);
+  app.add_flag("--exit-when-done", options.exit_when_done,
+               "stop about 1 s after the solver's heartbeat says DONE or ERROR");
+  node::add_common_options(app, options.node);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), logger::kUsage);
+  }
+  node::install_stop_handlers();
+  try {
+    logger::LoggerNode logger(options);
+    logger.run();
+    return logger::kOk;
+  } catch (const logger::LogError& e) {
+    std::fprintf(stderr, "logger_node: error: %s\n", e.what());
+    return e.code();
+  } catch (const std::invalid_argument& e) {  // a malformed --remap
+    std::fprintf(stderr, "logger_node: %s\n", e.what());
+    return logger::kUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "logger_node: error: %s\n", e.what());
+    return logger::kIoError;
+  }
+}
