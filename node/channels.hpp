@@ -14,6 +14,7 @@ inline constexpr const char* kDiagnostics = "SPH_DIAGNOSTICS";  // sphlcm::diagn
 inline constexpr const char* kRunInfo = "SPH_RUN_INFO";         // sphlcm::run_info_t
 inline constexpr const char* kHeartbeat = "SPH_HEARTBEAT";      // sphlcm::heartbeat_t
 inline constexpr const char* kMonitor = "SPH_MONITOR";          // sphlcm::monitor_result_t
+inline constexpr const char* kLatticeFlow = "SPH_LATTICE_FLOW";  // sphlcm::lattice_flow_t
 }  // namespace channel
 
 class ChannelMap {

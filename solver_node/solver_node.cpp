@@ -121,6 +121,33 @@ void SolverNode::publish_diagnostics(const sph::Diagnostics& d) {
   m.wall_time_per_step = step_wall_;
   m.particle_steps_per_s = particle_steps_per_s_;
   runtime_.lcm().publish(runtime_.channel(node::channel::kDiagnostics), &m);
+  if (sim_.config().case_kind == sph::CaseKind::CylinderLattice) publish_lattice_flow();
+}
+
+void SolverNode::publish_lattice_flow() {
+  const sph::Config& c = sim_.config();
+  const sph::LatticeFlow f = sph::lattice_flow(sim_.particles(), c);
+  steady_.add(sim_.time(), f.superficial_velocity);
+  const double dx = sim_.setup().dx;
+  const auto mid = sph::line_profile(sim_.particles(), c, 0.5 * c.geometry.cell, dx);
+  const auto edge = sph::line_profile(sim_.particles(), c, c.geometry.cell, dx);
+  sphlcm::lattice_flow_t m;
+  m.utime = node::now_utime();
+  m.run_id = run_id_;
+  m.step = sim_.step();
+  m.t = sim_.time();
+  m.superficial_velocity = f.superficial_velocity;
+  m.mean_fluid_velocity = f.mean_fluid_velocity;
+  m.drag_per_length = f.drag_per_length;
+  m.body_force_per_length = f.body_force_per_length;
+  m.permeability = f.permeability;
+  m.drag_coefficient = f.drag_coefficient;
+  m.steady_state_change = steady_.relative_change();
+  m.nbins = static_cast<int32_t>(mid.y.size());
+  m.y = mid.y;
+  m.u_mid = mid.u;
+  m.u_edge = edge.u;
+  runtime_.lcm().publish(runtime_.channel(node::channel::kLatticeFlow), &m);
 }
 
 void SolverNode::print_progress(bool force) {
@@ -167,6 +194,16 @@ nlohmann::json SolverNode::summary(const std::string& status) const {
   j["max_density_variation"] = d.max_density_variation;
   j["residual_mean"] = d.residual_mean;
   j["residual_max"] = d.residual_max;
+  if (c.case_kind == sph::CaseKind::CylinderLattice) {
+    const sph::LatticeFlow f = sph::lattice_flow(sim_.particles(), c);
+    j["superficial_velocity"] = f.superficial_velocity;
+    j["mean_fluid_velocity"] = f.mean_fluid_velocity;
+    j["drag_per_length"] = f.drag_per_length;
+    j["body_force_per_length"] = f.body_force_per_length;
+    j["permeability"] = f.permeability;
+    j["drag_coefficient_K"] = f.drag_coefficient;
+    j["steady_state_change"] = steady_.relative_change();
+  }
   if (auto profile = sim_.profile()) {
     const auto e = sph::profile_errors(*profile);
     j["l2_rel"] = e.l2_rel;

@@ -6,7 +6,10 @@
 #include "sph/config.hpp"
 #include "sph/simulation.hpp"
 
+#include "sph/lattice_flow.hpp"
+
 #include <sphlcm/diagnostics_t.hpp>
+#include <sphlcm/lattice_flow_t.hpp>
 #include <sphlcm/run_info_t.hpp>
 #include <sphlcm/state_chunk_t.hpp>
 
@@ -44,6 +47,7 @@ class SolverNode {
   void publish_run_info();
   void publish_state();
   void publish_diagnostics(const sph::Diagnostics& d);
+  void publish_lattice_flow();
   void print_progress(bool force);
   bool diverged(const sph::Diagnostics& d) const;
   void write_summary(const std::string& status) const;
@@ -62,6 +66,7 @@ class SolverNode {
   long rate_mark_step_ = 0;
   double step_wall_ = 0, particle_steps_per_s_ = 0;
   sphlcm::state_chunk_t chunk_;  // reused: no allocation per snapshot
+  sph::SteadyStateIndicator steady_;  // superficial velocity history (lattice)
 };
 
 }  // namespace solver

@@ -3,6 +3,8 @@
 #include "sph/forces.hpp"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace sph {
 
@@ -78,6 +80,57 @@ CaseSetup build_channel(const Config& c) {
   return s;
 }
 
+// Square cell of side L, periodic in x and y, a cylinder of radius a at its
+// centre. Lattice sites outside the cylinder are fluid; sites inside it and
+// within the kernel support of its surface are boundary particles.
+CaseSetup build_cylinder_lattice(const Config& c) {
+  CaseSetup s;
+  const double L = c.geometry.cell, a = c.geometry.radius;
+  const int n = c.geometry.particles_across;
+  const bool hex = c.geometry.lattice == LatticeKind::Hexagonal;
+  s.dx = L / n;
+  // Hexagonal rows need an even count that fits the periodic side in y.
+  const int rows = hex ? 2 * static_cast<int>(std::lround(n / std::sqrt(3.0))) : n;
+  s.dy = L / rows;
+  s.h = c.sph.h_over_dx * s.dx;
+  const double support = kernel_support_factor(c.sph.kernel) * s.h;
+  if (support >= a)
+    throw ConfigError("geometry.radius: the cylinder (a = " + std::to_string(a) +
+                      " m) must be larger than the kernel support (" + std::to_string(support) +
+                      " m) to hold its boundary particles");
+  const RowLattice lat{s.dx, s.dy, hex};
+  const double cx = 0.5 * L, cy = 0.5 * L;
+  std::vector<std::pair<double, double>> fluid, boundary;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = lat.x(i, j), y = lat.y(j);
+      const double r = std::hypot(x - cx, y - cy);
+      if (r >= a) fluid.emplace_back(x, y);
+      else if (r >= a - support) boundary.emplace_back(x, y);
+    }
+  Particles& P = s.particles;
+  P.resize(static_cast<int>(fluid.size()), static_cast<int>(boundary.size()));
+  int k = 0;
+  for (const auto* set : {&fluid, &boundary})
+    for (const auto& [x, y] : *set) {
+      P.x[k] = x;
+      P.y[k] = y;
+      ++k;
+    }
+  P.m.setConstant(c.fluid.rho0 * s.dx * s.dy);
+  P.rho.setConstant(c.fluid.rho0);
+  Solid cylinder;
+  cylinder.shape = Solid::Shape::Circle;
+  cylinder.px = cx;
+  cylinder.py = cy;
+  cylinder.radius = a;
+  s.solids = {cylinder};
+  s.box.x0 = s.box.y0 = 0;
+  s.box.x1 = s.box.y1 = L;
+  s.box.periodic_x = s.box.periodic_y = true;
+  return s;
+}
+
 }  // namespace
 
 CaseSetup build_case(const Config& c) {
@@ -88,7 +141,7 @@ CaseSetup build_case(const Config& c) {
     case CaseKind::CylinderLattice:
       break;
   }
-  throw ConfigError("case: cylinder_lattice is not built yet");
+  return build_cylinder_lattice(c);
 }
 
 }  // namespace sph

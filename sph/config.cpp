@@ -34,6 +34,14 @@ void validate(const Config& c, const YamlReader& r) {
     r.fail("geometry.radius", "the cylinder (diameter " + std::to_string(2 * c.geometry.radius) +
                                   " m) does not fit its cell of side " +
                                   std::to_string(c.geometry.cell) + " m");
+  if (c.geometry.spacing) {
+    const double n = c.geometry.cell / *c.geometry.spacing;
+    if (c.case_kind != CaseKind::CylinderLattice)
+      r.fail("geometry.spacing", "only cylinder_lattice takes a spacing; channels use particles_across");
+    if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 4)
+      r.fail("geometry.spacing", "expected a whole fraction (>= 4 per side) of geometry.cell = " +
+                                     std::to_string(c.geometry.cell) + " m");
+  }
   if (c.case_kind == CaseKind::Couette && c.forcing.wall_velocity == 0.0)
     r.fail("forcing.wall_velocity", "couette needs a non-zero wall velocity");
   if (c.case_kind != CaseKind::Couette && c.forcing.body_force == 0.0)
@@ -53,6 +61,11 @@ Config Config::from_yaml(const YAML::Node& root, const std::string& source,
   config.visit(reader);
   reader.finish();
   validate(config, reader);
+  if (config.geometry.spacing) {  // resolved: particles_across carries the spacing
+    config.geometry.particles_across =
+        static_cast<int>(std::lround(config.geometry.cell / *config.geometry.spacing));
+    config.geometry.spacing.reset();
+  }
   return config;
 }
 

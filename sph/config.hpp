@@ -56,6 +56,7 @@ struct GeometryConfig {
   LatticeKind lattice = LatticeKind::Square;
   double cell = 0.1;             // lattice cell side L (cylinder_lattice) [m]
   double radius = 0.02;          // cylinder radius a (cylinder_lattice) [m]
+  std::optional<double> spacing; // cylinder_lattice: initial spacing [m]; sets particles_across = L / spacing
   template <class V> void visit(V& v) {
     v.field("width", width, positive());
     v.field("particles_across", particles_across, at_least(4));
@@ -63,6 +64,7 @@ struct GeometryConfig {
     v.choice("lattice", lattice);
     v.field("cell", cell, positive());
     v.field("radius", radius, positive());
+    v.field("spacing", spacing, positive());
   }
 };
 

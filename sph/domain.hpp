@@ -13,10 +13,16 @@ struct Box {
   double lx() const { return x1 - x0; }
   double ly() const { return y1 - y0; }
 
-  // Shortest separation vector under the periodic directions.
+  // Shortest separation vector under the periodic directions. Positions are
+  // kept inside the box, so |dx| < lx and one conditional shift suffices.
   void min_image(double& dx, double& dy) const {
-    if (periodic_x) dx -= lx() * std::nearbyint(dx / lx());
-    if (periodic_y) dy -= ly() * std::nearbyint(dy / ly());
+    if (periodic_x) dx = shortest(dx, lx());
+    if (periodic_y) dy = shortest(dy, ly());
+  }
+  static double shortest(double d, double l) {
+    if (d > 0.5 * l) return d - l;
+    if (d < -0.5 * l) return d + l;
+    return d;
   }
   // Moves a position back into the box along periodic directions.
   void wrap(double& x, double& y) const {

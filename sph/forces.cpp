@@ -105,23 +105,26 @@ class PairLoop final : public ForceEvaluator {
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const double rhoa = P.rho[a], pa = P.p[a], ua = P.u[a], va = P.v[a];
-      double ax = 0, ay = 0, drho = 0, bx = 0, by = 0;
+      double ax = 0, ay = 0, drho = 0, bx = 0, by = 0, wx = 0, wy = 0;
       grid.for_each_neighbor(a, P.x, P.y, [&](int b, double dx, double dy, double r2) {
         const double r = std::sqrt(r2);
         const double dw = k_.dw(r);
         const double gx = dx / r * dw, gy = dy / r * dw;  // grad_a W_ab
         const double mb = P.m[b], rhob = P.rho[b];
         const double s = PressureGradient::coefficient(pa, rhoa, P.p[b], rhob, mb);
-        double du, dv;
-        if (b < nf) {
-          du = ua - P.u[b];
-          dv = va - P.v[b];
-        } else {
-          wall_velocity_difference(P, a, b, dx, dy, du, dv);
-        }
         const double visc = morris_viscous_coefficient(mb, rhoa, rhob, prm_.nu, r2, dw, eps_h2_);
-        ax += -s * gx + visc * du;
-        ay += -s * gy + visc * dv;
+        if (b < nf) {
+          ax += -s * gx + visc * (ua - P.u[b]);
+          ay += -s * gy + visc * (va - P.v[b]);
+        } else {
+          double du, dv;
+          wall_velocity_difference(P, a, b, dx, dy, du, dv);
+          const double fx = -s * gx + visc * du, fy = -s * gy + visc * dv;
+          ax += fx;
+          ay += fy;
+          wx += fx;  // kept apart for the drag on the solid
+          wy += fy;
+        }
         if (continuity) drho += mb * ((ua - P.u[b]) * gx + (va - P.v[b]) * gy);
         bx += mb / rhob * gx;
         by += mb / rhob * gy;
@@ -130,6 +133,8 @@ class PairLoop final : public ForceEvaluator {
       P.ay[a] = ay + prm_.gy;
       P.drho[a] = drho;
       P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
+      P.wall_ax[a] = wx;
+      P.wall_ay[a] = wy;
     }
     const int n = P.size();
     for (int b = nf; b < n; ++b) {

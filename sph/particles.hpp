@@ -22,6 +22,7 @@ struct Particles {
   Eigen::ArrayXd ax, ay;    // acceleration [m/s^2]
   Eigen::ArrayXd drho;      // density rate [kg/m^3/s]
   Eigen::ArrayXd residual;  // h |sum_b (m_b/rho_b) grad_a W_ab| (fluid) [-]
+  Eigen::ArrayXd wall_ax, wall_ay;  // part of (ax, ay) from boundary neighbours (fluid) [m/s^2]
   // Boundary particles only (indexed from 0 = first boundary particle).
   Eigen::ArrayXi solid;     // which solid the particle belongs to
   Eigen::ArrayXd wall_u, wall_v;  // velocity the fluid sees in the viscous term [m/s]
@@ -37,7 +38,7 @@ struct Particles {
   void resize(int fluid_count, int boundary_count) {
     const int n = fluid_count + boundary_count;
     fluid = fluid_count;
-    for (Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual})
+    for (Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &wall_ax, &wall_ay})
       a->setZero(n);
     solid.setZero(boundary_count);
     wall_u.setZero(boundary_count);

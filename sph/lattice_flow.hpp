@@ -1,0 +1,45 @@
+// Quantities of the periodic cylinder lattice (Morris 1997 sec. 3.3), which
+// has no exact solution: flux, drag, permeability and velocity profiles.
+#pragma once
+
+#include "sph/cases.hpp"
+#include "sph/config.hpp"
+
+#include <vector>
+
+namespace sph {
+
+struct LatticeFlow {
+  // Volume flux through a cross-section over the cell side: the mean of u
+  // over the whole cell area, cylinder included, sum_f u_f (m_f/rho_f) / L^2 [m/s].
+  double superficial_velocity = 0;
+  double mean_fluid_velocity = 0;  // mean u over fluid particles [m/s]
+  // x-force per unit length the fluid exerts on the cylinder, from the
+  // fluid-boundary pair forces: -sum_f m_f a_f(boundary part) [N/m].
+  double drag_per_length = 0;
+  double body_force_per_length = 0;  // F times fluid mass per unit length [N/m]
+  double permeability = 0;           // k = nu U_s / F [m^2]
+  double drag_coefficient = 0;       // K = drag / (mu U_s) [-]
+};
+
+LatticeFlow lattice_flow(const Particles& particles, const Config& config);
+
+// u of fluid particles within dx/2 of the line x = x_line, binned by y into
+// `bins` bins over [0, L] (periodic images counted). Empty bins hold NaN.
+struct LineProfile {
+  std::vector<double> y, u;
+};
+LineProfile line_profile(const Particles& particles, const Config& config, double x_line, double dx);
+
+// Relative change of a signal over the last tenth of its time series:
+// |s(t) - s(0.9 t)| / |s(t)|, s(0.9 t) the latest sample at or before 0.9 t.
+class SteadyStateIndicator {
+ public:
+  void add(double t, double value);
+  double relative_change() const;
+
+ private:
+  std::vector<double> t_, v_;
+};
+
+}  // namespace sph
