@@ -4,8 +4,10 @@
 
 #include <sphlcm/heartbeat_t.hpp>
 
+#include <cstdlib>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace launcher {
 
@@ -23,6 +25,10 @@ std::string url_option(const std::string& url, const std::string& key) {
 
 void check_local_url(const std::string& url) {
   if (url.rfind("udpm://", 0) == 0) {
+    const std::string group = url.substr(7, url.find_first_of(":/?", 7) - 7);
+    const int first = std::atoi(group.c_str());
+    if (first < 224 || first > 239)
+      throw LaunchError("LCM URL " + url + ": " + group + " is not a multicast group (224.0.0.0/4)");
     const std::string ttl = url_option(url, "ttl");
     if (!ttl.empty() && ttl != "0")
       throw LaunchError("LCM URL " + url + ": ttl=" + ttl + " would leave this host; only ttl=0 is allowed");

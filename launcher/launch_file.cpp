@@ -3,6 +3,7 @@
 #include "launcher/launch_error.hpp"
 #include "node/channels.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -81,17 +82,13 @@ NodeEntry read_node(const YAML::Node& n, const std::string& source, size_t index
   e.params = r.text("params");
   e.args = r.text_list("args").value_or(std::vector<Text>{});
   e.remaps = r.text_map("remaps").value_or(e.remaps);
-  for (const auto& [from, to] : e.remaps) {
-    if (!node::valid_channel_name(from))
-      r.fail("remaps." + from, "'" + from + "' is not a channel name (UPPER_SNAKE, at most 63 characters)");
-    // TO may hold ${variables}; it is checked once they are expanded.
-    (void)to;
-  }
+  // Only FROM here: TO may hold ${variables} and is checked once they are expanded.
+  for (const auto& remap : e.remaps)
+    if (!node::valid_channel_name(remap.first))
+      r.fail("remaps." + remap.first, "'" + remap.first + "' is not a channel name (UPPER_SNAKE, at most 63 characters)");
   e.env = r.text_map("env").value_or(e.env);
-  for (const auto& [var, value] : e.env) {
-    (void)value;
-    if (!valid_env_name(var)) r.fail("env." + var, "'" + var + "' is not an environment variable name");
-  }
+  for (const auto& var : e.env)
+    if (!valid_env_name(var.first)) r.fail("env." + var.first, "'" + var.first + "' is not an environment variable name");
   e.policy = read_policy(r);
   r.finish();
   return e;
@@ -140,8 +137,9 @@ LaunchFile parse_launch_file(const std::string& yaml_text, const std::string& so
 }
 
 LaunchFile load_launch_file(const std::string& path) {
+  std::error_code ec;
   std::ifstream in(path);
-  if (!in) throw LaunchError(path + ": cannot open the launch file");
+  if (!fs::is_regular_file(path, ec) || !in) throw LaunchError(path + ": cannot open the launch file");
   std::stringstream text;
   text << in.rdbuf();
   const fs::path abs = fs::absolute(path).lexically_normal();

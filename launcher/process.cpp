@@ -84,7 +84,7 @@ void close_if_open(int& fd) {
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   ::dup2(null_fd, STDIN_FILENO);
-  if (spec.pipe_stdout) ::dup2(out_w, STDOUT_FILENO);
+  ::dup2(spec.pipe_stdout ? out_w : spec.stdout_target, STDOUT_FILENO);
   if (spec.pipe_stderr) ::dup2(err_w, STDERR_FILENO);
   // Other children's pipes, log files, LCM sockets: not this node's business.
   ::syscall(SYS_close_range, 3U, ~0U, 4U /* CLOSE_RANGE_CLOEXEC */);

@@ -26,8 +26,9 @@ std::string signal_name(int sig);
 struct SpawnSpec {
   std::vector<std::string> argv;  // argv[0]: the path to execute
   std::vector<std::string> env;   // the whole environment, NAME=value
-  bool pipe_stdout = true;        // false: inherit the launcher's
-  bool pipe_stderr = true;
+  bool pipe_stdout = true;        // false: write straight to stdout_target
+  bool pipe_stderr = true;        // false: inherit the launcher's
+  int stdout_target = 1;          // e.g. the launcher's terminal
 };
 
 // This process's environment with `extra` set on top.

@@ -98,8 +98,12 @@ std::optional<std::vector<std::pair<std::string, Text>>> MapReader::text_map(con
 std::optional<YAML::Node> MapReader::node(const char* key) { return find(key); }
 
 void MapReader::finish() const {
+  std::vector<std::string> keys;
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
+    // yaml-cpp keeps both copies of a repeated key and reads the first.
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) fail(key, "given twice");
+    keys.push_back(key);
     if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) continue;
     std::string known;
     for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
