@@ -36,7 +36,8 @@ std::chrono::duration<double> seconds(double s) { return std::chrono::duration<d
 std::string default_channel_regex(const node::NodeRuntime& runtime) {
   std::string regex;
   for (const char* base : {node::channel::kState, node::channel::kDiagnostics, node::channel::kRunInfo,
-                           node::channel::kHeartbeat, node::channel::kMonitor})
+                           node::channel::kHeartbeat, node::channel::kMonitor,
+                           node::channel::kLatticeFlow})
     regex += (regex.empty() ? "(" : "|") + runtime.channel(base);
   return regex + ")";
 }
@@ -47,8 +48,8 @@ LoggerNode::LoggerNode(LoggerOptions options)
       regex_(options_.channels.empty() ? default_channel_regex(runtime_) : options_.channels),
       state_channel_(runtime_.channel(node::channel::kState)),
       pending_(options_.buffer_bytes) {
-  // LCM 1.3.1 does not report a bad regex (it would crash later): check it
-  // first. std::regex is close enough to GLib's PCRE for this.
+  // LCM 1.3.1's C++ subscribe does not check for a failed (bad-regex)
+  // subscription, so check first; std::regex is close enough to GLib's PCRE.
   try {
     std::regex check(regex_);
   } catch (const std::regex_error& e) {
@@ -96,6 +97,15 @@ template <class F> void LoggerNode::guarded(F&& body) {
     error_ = LogError(kIoError, std::string("recording failed: ") + e.what());
   } catch (...) {
     error_ = LogError(kIoError, "recording failed: unknown error");
+  }
+}
+
+template <class F> void LoggerNode::failing_on_error(F&& body) {
+  try {
+    body();
+  } catch (const LogError& e) {
+    fail(e);
+    throw;
   }
 }
 
@@ -178,29 +188,23 @@ int LoggerNode::handle(int timeout_ms) {
   errno = 0;
   const int rc = runtime_.lcm().handleTimeout(timeout_ms);
   const int err = errno;
-  try {
+  failing_on_error([&] {
     if (error_) throw *error_;
     if (rc < 0 && err != EINTR) throw LogError(kIoError, "LCM failed on " + runtime_.url());
-  } catch (const LogError& e) {
-    fail(e);
-    throw;
-  }
+  });
   return rc > 0 ? rc : 0;  // a signal (EINTR) just means: check the stop flag
 }
 
 bool LoggerNode::spin_once(int timeout_ms) {
   handle(timeout_ms);
-  try {
+  failing_on_error([&] {
     const auto now = Clock::now();
     if (writer_ && now - last_flush_ >= seconds(options_.flush_period)) {
       writer_->flush();
       last_flush_ = now;
     }
     if (writer_ && now - last_manifest_ >= seconds(options_.manifest_period)) update_manifest();
-  } catch (const LogError& e) {
-    fail(e);
-    throw;
-  }
+  });
   runtime_.set_text(status_text());
   runtime_.tick();
   return !node::stop_requested() && !solver_finished_for_good();
@@ -237,17 +241,14 @@ void LoggerNode::update_manifest() {
 void LoggerNode::finish() {
   if (finished_) return;
   finished_ = true;
-  try {
+  failing_on_error([&] {
     snapshots_.finish();
     if (!writer_ && !pending_.empty())  // no run info ever came: keep the data anyway
       open_log(create_unique_dir(options_.runs_root, run_dir_name("unknown", "unknown", node::now_utime())));
     manifest_.status = solver_end_state_ == heartbeat_t::DONE ? "complete" : "ended_early";
     if (writer_) writer_->close();
     update_manifest();
-  } catch (const LogError& e) {
-    fail(e);
-    throw;
-  }
+  });
   runtime_.set_state(heartbeat_t::DONE, status_text());
 }
 

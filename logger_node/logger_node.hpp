@@ -70,6 +70,8 @@ class LoggerNode {
   // Handlers run inside LCM: nothing may escape them, so a write error is
   // kept here and rethrown by spin_once().
   template <class F> void guarded(F&& body);
+  // Outside handlers: a LogError marks the recording failed, then propagates.
+  template <class F> void failing_on_error(F&& body);
 
   void subscribe();
   void open_log(const std::filesystem::path& dir);
