@@ -21,7 +21,7 @@
 namespace solver {
 
 // Exit codes of solver_node.
-enum ExitCode : int { kOk = 0, kInterrupted = 1, kBadConfig = 2, kDiverged = 3 };
+enum ExitCode : int { kOk = 0, kBadConfig = 2, kDiverged = 3, kInterrupted = 130 };
 
 struct SolverOptions {
   node::NodeOptions node;

@@ -1,0 +1,30 @@
+// Results do not depend on the OpenMP thread count: every particle gathers
+// from its neighbours in a fixed order and writes only its own slots.
+#include "sph/simulation.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+namespace {
+
+sph::Particles run_with_threads(const std::string& name, int threads) {
+  omp_set_num_threads(threads);
+  auto config = sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml",
+                                  {"time.t_end=0.02", "geometry.particles_across=16"});
+  if (name == "cylinder_lattice_re003") config.time.t_end = 0.5;
+  sph::Simulation sim(config);
+  while (!sim.finished()) sim.advance();
+  return sim.particles();
+}
+
+void expect_identical(const std::string& name) {
+  const sph::Particles one = run_with_threads(name, 1), two = run_with_threads(name, 2);
+  for (auto field : {&sph::Particles::x, &sph::Particles::y, &sph::Particles::u, &sph::Particles::v,
+                     &sph::Particles::rho, &sph::Particles::p})
+    EXPECT_TRUE(((one.*field) == (two.*field)).all()) << name;
+}
+
+TEST(Threads, PoiseuilleIsBitIdenticalOnOneAndTwoThreads) { expect_identical("poiseuille"); }
+TEST(Threads, CylinderLatticeIsBitIdenticalOnOneAndTwoThreads) { expect_identical("cylinder_lattice_re003"); }
+
+}  // namespace
