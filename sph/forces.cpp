@@ -21,7 +21,7 @@ class PairLoop final : public ForceEvaluator {
   double kernel(double r) const override { return k_.w(r); }
 
   void evaluate(Particles& P, NeighborGrid& grid) const override {
-    grid.build(P.x, P.y);
+    grid.update(P.x, P.y);
     if (prm_.density == DensityMethod::Summation) sum_density(P, grid);
     const int nf = P.fluid;
     for (int a = 0; a < nf; ++a) P.p[a] = prm_.eos.pressure(P.rho[a]);

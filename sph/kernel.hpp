@@ -2,6 +2,7 @@
 // dW/dr, inlined into the pair loop, which is templated on the kernel type.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -15,28 +16,22 @@ struct QuinticSpline {
   explicit QuinticSpline(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (478.0 * M_PI * h_ * h_)), support(3.0 * h_) {}
 
+  // Branch-free: each piece is max(0, k - s)^5, so the pair loop has no
+  // unpredictable branch on r.
   double w(double r) const {
     const double s = r * inv_h;
-    if (s >= 3.0) return 0.0;
-    const double a = p5(3.0 - s);
-    if (s >= 2.0) return sigma * a;
-    const double b = p5(2.0 - s);
-    if (s >= 1.0) return sigma * (a - 6.0 * b);
-    return sigma * (a - 6.0 * b + 15.0 * p5(1.0 - s));
+    const double a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
+    return sigma * (p5(a) - 6.0 * p5(b) + 15.0 * p5(c));
   }
 
   double dw(double r) const {
     const double s = r * inv_h;
-    if (s >= 3.0) return 0.0;
-    const double k = -5.0 * sigma * inv_h;
-    const double a = p4(3.0 - s);
-    if (s >= 2.0) return k * a;
-    const double b = p4(2.0 - s);
-    if (s >= 1.0) return k * (a - 6.0 * b);
-    return k * (a - 6.0 * b + 15.0 * p4(1.0 - s));
+    const double a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
+    return -5.0 * sigma * inv_h * (p4(a) - 6.0 * p4(b) + 15.0 * p4(c));
   }
 
  private:
+  static double pos(double x) { return x > 0.0 ? x : 0.0; }
   static double p4(double x) { const double x2 = x * x; return x2 * x2; }
   static double p5(double x) { return p4(x) * x; }
 };
@@ -53,15 +48,13 @@ struct WendlandC2 {
 
   double w(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q, t2 = t * t;
+    const double t = std::max(0.0, 1.0 - 0.5 * q), t2 = t * t;
     return sigma * t2 * t2 * (2.0 * q + 1.0);
   }
 
   double dw(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(0.0, 1.0 - 0.5 * q);
     return -5.0 * sigma * inv_h * q * t * t * t;
   }
 };

@@ -4,12 +4,22 @@
 #include <cmath>
 #include <string>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace sph {
 
-NeighborGrid::NeighborGrid(const Box& bounds, double support)
-    : box_(bounds), support_(support), support2_(support * support) {
-  nx_ = std::max(1, static_cast<int>(std::floor(box_.lx() / support)));
-  ny_ = std::max(1, static_cast<int>(std::floor(box_.ly() / support)));
+NeighborGrid::NeighborGrid(const Box& bounds, double support, double skin_fraction)
+    : box_(bounds), support_(support), skin_(skin_fraction * support) {
+  // The largest skin <= the requested one that keeps 3 cells per periodic side.
+  if (box_.periodic_x) skin_ = std::min(skin_, box_.lx() / 3.0 - support);
+  if (box_.periodic_y) skin_ = std::min(skin_, box_.ly() / 3.0 - support);
+  skin_ = std::max(skin_, 0.0);
+  const double radius = support + skin_;
+  support2_ = radius * radius;
+  nx_ = std::max(1, static_cast<int>(std::floor(box_.lx() / radius * (1 + 1e-12))));
+  ny_ = std::max(1, static_cast<int>(std::floor(box_.ly() / radius * (1 + 1e-12))));
   // A periodic direction with fewer than 3 cells would visit a cell twice.
   if (box_.periodic_x && nx_ < 3)
     throw std::invalid_argument("periodic length in x (" + std::to_string(box_.lx()) +
@@ -47,8 +57,39 @@ int NeighborGrid::cell_index(double x, double y) const {
   return cy * nx_ + cx;
 }
 
+template <class F>
+void NeighborGrid::for_each_candidate(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                                      F&& f) const {
+  const double xa = x[a], ya = y[a];
+  const int* cells = &stencil_[9 * static_cast<size_t>(cell_of_[a])];
+  for (int k = 0; k < 9; ++k) {
+    const int c = cells[k];
+    if (c < 0) continue;
+    for (int s = start_[c], e = start_[c + 1]; s < e; ++s) {
+      const int b = order_[s];
+      if (b == a) continue;
+      double dx = xa - x[b], dy = ya - y[b];
+      box_.min_image(dx, dy);
+      if (dx * dx + dy * dy < support2_) f(b);
+    }
+  }
+}
+
+void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
+  if (x.size() != x_built_.size() || skin_ <= 0.0) return build(x, y);
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    double dx = x[i] - x_built_[i], dy = y[i] - y_built_[i];
+    box_.min_image(dx, dy);
+    if (dx * dx + dy * dy > limit2) return build(x, y);
+  }
+}
+
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
   const int n = static_cast<int>(x.size());
+  x_built_ = x;
+  y_built_ = y;
+  ++builds_;
   cell_of_.resize(n);
   order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
@@ -59,6 +100,40 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
   for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   fill_.assign(start_.begin(), start_.end() - 1);
   for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
+
+  // Neighbour lists: each thread lists a contiguous block of particles into
+  // its own buffer, then the blocks are copied into place in thread order.
+  list_start_.resize(static_cast<size_t>(n) + 1);
+  list_start_[0] = 0;
+#pragma omp parallel
+  {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+    const int threads = 1, t = 0;
+#endif
+#pragma omp single
+    thread_lists_.resize(threads);
+    std::vector<int>& mine = thread_lists_[t];
+    mine.clear();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    for (int a = lo; a < hi; ++a) {
+      for_each_candidate(a, x, y, [&](int b) { mine.push_back(b); });
+      list_start_[a + 1] = mine.size();  // block-local for now
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      size_t total = 0;
+      for (auto& l : thread_lists_) total += l.size();
+      list_.resize(total);
+    }
+    size_t base = 0;
+    for (int k = 0; k < t; ++k) base += thread_lists_[k].size();
+    std::copy(mine.begin(), mine.end(), list_.begin() + static_cast<long>(base));
+    for (int a = lo; a < hi; ++a) list_start_[a + 1] += base;
+  }
 }
 
 }  // namespace sph

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -36,14 +37,37 @@ void check(bool periodic_y) {
   for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
   sph::NeighborGrid grid(box, rc);
   grid.build(x, y);
-  Pairs found;
-  for (int a = 0; a < n; ++a)
-    grid.for_each_neighbor(a, x, y, [&](int b, double dx, double dy, double r2) {
-      EXPECT_TRUE(found.insert({a, b}).second) << "pair visited twice";
-      EXPECT_NEAR(dx * dx + dy * dy, r2, 1e-15);
-    });
-  EXPECT_EQ(found, brute_force(box, x, y, rc));
-  EXPECT_GT(found.size(), 100u);
+  // The lists hold every pair within rc and, fresh from a build, none beyond rc + skin.
+  auto within = [&](double radius, bool fresh = false) {
+    Pairs found;
+    for (int a = 0; a < n; ++a)
+      grid.for_each_neighbor(a, x, y, [&](int b, double dx, double dy, double r2) {
+        EXPECT_NEAR(dx * dx + dy * dy, r2, 1e-15);
+        if (fresh) EXPECT_LT(r2, std::pow(rc + grid.skin(), 2) * (1 + 1e-12));
+        if (r2 < radius * radius) {
+          EXPECT_TRUE(found.insert({a, b}).second) << "pair visited twice";
+        }
+      });
+    return found;
+  };
+  EXPECT_GT(grid.skin(), 0.0);
+  EXPECT_EQ(within(rc, true), brute_force(box, x, y, rc));
+  EXPECT_GT(within(rc).size(), 100u);
+
+  // Moving every particle by less than skin/2 keeps the lists valid without a rebuild.
+  std::uniform_real_distribution<double> step(-0.34 * grid.skin(), 0.34 * grid.skin());
+  for (int i = 0; i < n; ++i) { x[i] += step(rng); y[i] = std::clamp(y[i] + step(rng), box.y0, box.y1); }
+  for (int i = 0; i < n; ++i) box.wrap(x[i], y[i]);
+  const long before = grid.builds();
+  grid.update(x, y);
+  EXPECT_EQ(grid.builds(), before);
+  EXPECT_EQ(within(rc), brute_force(box, x, y, rc));
+  // One particle moving further forces a rebuild.
+  x[0] += 0.6 * grid.skin();
+  box.wrap(x[0], y[0]);
+  grid.update(x, y);
+  EXPECT_EQ(grid.builds(), before + 1);
+  EXPECT_EQ(within(rc), brute_force(box, x, y, rc));
 }
 
 TEST(NeighborGrid, MatchesBruteForcePeriodicX) { check(false); }
