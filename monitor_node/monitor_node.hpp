@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -78,7 +79,8 @@ class MonitorNode {
   MonitorNode& operator=(const MonitorNode&) = delete;
 
   // Handles messages until the run ends (see EndReason), then writes the
-  // summary and CSV files; returns an ExitCode.
+  // summary and CSV files; returns an ExitCode. Throws std::runtime_error
+  // (or std::filesystem::filesystem_error) when an output cannot be written.
   int run();
 
   // "ok" (the snapshot at t_end was analysed), "interrupted" or "incomplete".
@@ -98,9 +100,10 @@ class MonitorNode {
 
  private:
   struct Run {
-    int64_t id = 0;
+    Run(int64_t id, sph::Config config, int particles, size_t max_pending);
+    int64_t id;
     sph::Config config;
-    int particles = 0;
+    int particles;
     std::optional<sph::ChannelExact> exact;
     sph::ProfileBinning binning;
     SnapshotAssembler assembler;
@@ -113,10 +116,13 @@ class MonitorNode {
   void on_heartbeat(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   // Runs a handler body; an exception must never escape into LCM.
   template <class F> void guarded(Input input, F&& body);
+  void count_bad(Input input) { ++counters_.bad[static_cast<size_t>(input)]; }
 
   void analyse(const Snapshot& snap);
   void publish_result(const ErrorSample& sample);
   bool is_final(double t) const;
+  // The run is over: keep handling what is queued for drain_s, then stop.
+  void start_drain();
   void check_end();
   void finish();
   MonitorView view() const;
@@ -137,7 +143,16 @@ class MonitorNode {
   int64_t final_step_ = 0;
   std::optional<Clock::time_point> drain_until_;
   Clock::time_point last_progress_;
+  // First and latest step heard of, for rates when diagnostics carry none.
+  struct Seen {
+    Clock::time_point wall;
+    int64_t step;
+    double t;
+  };
+  std::optional<Seen> first_seen_, last_seen_;
+  void saw(int64_t step, double t);
   EndReason end_reason_ = EndReason::None;
+  int64_t unusable_run_id_ = 0;  // run whose config did not parse, reported once
 
   // Reused across messages: decode into these, no allocation per message.
   sphlcm::state_chunk_t chunk_;

@@ -1,0 +1,38 @@
+#include "monitor_node/monitor_node.hpp"
+#include "node/shutdown.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphlcm monitor_node: follows a solver run over LCM and measures its errors"};
+  monitor::MonitorOptions options;
+  int64_t run_id = 0;
+  app.add_option("--run-id", run_id, "follow this run (default: the first run info heard)");
+  app.add_option("--summary-json", options.summary_json, "write the summary here at the end");
+  app.add_option("--csv", options.csv_dir,
+                 "write DIR/errors_vs_time.csv and DIR/final_profile.csv at the end");
+  app.add_option("--timeout", options.timeout_s,
+                 "give up after SECONDS without run info or progress (default: never)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--quiet", options.quiet, "no live display");
+  node::add_common_options(app, options.node);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), monitor::kBadUsage);
+  }
+  if (app.count("--run-id")) options.run_id = run_id;
+  node::install_stop_handlers();
+  try {
+    monitor::MonitorNode monitor(options);
+    return monitor.run();
+  } catch (const std::invalid_argument& e) {  // e.g. a malformed --remap
+    std::fprintf(stderr, "monitor_node: %s\n", e.what());
+    return monitor::kBadUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "monitor_node: error: %s\n", e.what());
+    return 1;
+  }
+}
