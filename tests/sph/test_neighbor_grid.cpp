@@ -43,7 +43,9 @@ void check(bool periodic_y) {
     for (int a = 0; a < n; ++a)
       grid.for_each_neighbor(a, x, y, [&](int b, double dx, double dy, double r2) {
         EXPECT_NEAR(dx * dx + dy * dy, r2, 1e-15);
-        if (fresh) EXPECT_LT(r2, std::pow(rc + grid.skin(), 2) * (1 + 1e-12));
+        if (fresh) {
+          EXPECT_LT(r2, std::pow(rc + grid.skin(), 2) * (1 + 1e-12));
+        }
         if (r2 < radius * radius) {
           EXPECT_TRUE(found.insert({a, b}).second) << "pair visited twice";
         }
