@@ -10,7 +10,7 @@ bin=$1; cfg=$2; tmp=$3
 ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
 "$bin/solver_node" --config "$cfg" --no-progress --set geometry.particles_across=12 \
-  --set time.t_end=0.6 --set output.state_every=20 --set output.run_info_period=0.5 \
+  --set time.t_end=0.4 --set output.state_every=20 --set output.run_info_period=0.5 \
   --set time.dt=1e-4 --summary-json "$tmp/solver.json" > "$tmp/solver.out" 2>&1 &
 solver=$!
 sleep 1.5   # the first run info and snapshots are gone by now

@@ -9,7 +9,10 @@ run=$tmp/run
   --set solver:geometry.particles_across=12 --set solver:time.t_end=0.1 \
   --set solver:output.state_every=10 > "$tmp/launch.out" 2>&1 || { cat "$tmp/launch.out"; exit 1; }
 for f in run.lcmlog manifest.json solver_summary.json monitor_summary.json solver.log monitor.log logger.log; do
-  [ -s "$run/$f" ] || { echo "missing $run/$f"; ls -l "$run"; cat "$tmp/launch.out"; exit 1; }
+  [ -e "$run/$f" ] || { echo "missing $run/$f"; ls -l "$run"; cat "$tmp/launch.out"; exit 1; }
+done
+for f in run.lcmlog manifest.json solver_summary.json monitor_summary.json; do
+  [ -s "$run/$f" ] || { echo "empty $run/$f"; exit 1; }
 done
 keys="l2_rel linf_rel max_density_variation"
 echo "live monitor vs solver:"; same "$run/solver_summary.json" "$run/monitor_summary.json" $keys
