@@ -32,4 +32,18 @@ echo "snapshot steps published: $expected"
 echo "snapshot steps in the log: $logged"
 [ "$expected" = "$logged" ]
 [ "$(field "$run/manifest.json" status)" = complete ] || { echo "manifest status not complete"; exit 1; }
+
+# Stock lcm-logplayer into a live monitor, in a namespace of our own.
+unshare -n bash -s "$bin" "$run" "$tmp" <<'INNER'
+set -euo pipefail
+bin=$1; run=$2; tmp=$3
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
+"$bin/monitor_node" --quiet --timeout 60 --summary-json "$tmp/played.json" > "$tmp/played.out" 2>&1 &
+mon=$!
+sleep 0.5
+lcm-logplayer -s 1 "$run/run.lcmlog" > /dev/null
+wait $mon || { cat "$tmp/played.out"; exit 1; }
+INNER
+echo "lcm-logplayer into a live monitor vs solver:"; same "$run/solver_summary.json" "$tmp/played.json" $keys
 echo "live_system: ok"
