@@ -83,6 +83,10 @@ void LiveDisplay::show_table(const MonitorView& v) {
                         fmt("%.4e", v.l2_rel).c_str(), fmt("%.4e", v.linf_rel).c_str(),
                         fmt("%.3e", v.max_density_variation).c_str(),
                         static_cast<long long>(v.errors_step)));
+    if (v.have_lattice)
+      rows.push_back(line("superficial velocity %s m/s   drag %s N/m   steady-state change %s",
+                          fmt("%.4e", v.superficial_velocity).c_str(), fmt("%.4e", v.drag_per_length).c_str(),
+                          fmt("%.2e", v.steady_state_change).c_str()));
     rows.push_back(line("residual mean %s  max %s   snapshots %lld complete, %lld incomplete",
                         fmt("%.3e", v.residual_mean).c_str(), fmt("%.3e", v.residual_max).c_str(),
                         static_cast<long long>(v.snapshots_complete),
@@ -94,6 +98,9 @@ void LiveDisplay::show_table(const MonitorView& v) {
                    "Linf rel = max|u-u_exact| / max|u_exact|;");
     rows.push_back("density variation = max |rho-rho0|/rho0 over fluid; "
                    "residual = h |sum_b (m_b/rho_b) grad_a W_ab|");
+    if (v.have_lattice)
+      rows.push_back("superficial velocity = mean u over the cell incl. cylinder; "
+                     "steady-state change = |U(t) - U(0.9 t)| / |U(t)|");
   }
   // Back over the previous table, clear to the end of the screen, redraw.
   if (lines_drawn_ > 0) std::fprintf(out_, "\033[%dA\r\033[J", lines_drawn_);
@@ -114,6 +121,10 @@ void LiveDisplay::show_line(const MonitorView& v) {
                fmt("%.4e", v.l2_rel).c_str(), fmt("%.4e", v.linf_rel).c_str(),
                fmt("%.3e", v.max_density_variation).c_str(), fmt("%.3e", v.residual_mean).c_str(),
                fmt("%.3g", v.steps_per_s).c_str(), duration(v.eta_s).c_str());
+  if (v.have_lattice)
+    std::fprintf(out_, "monitor_node: superficial velocity %s m/s drag %s N/m steady-state change %s\n",
+                 fmt("%.4e", v.superficial_velocity).c_str(), fmt("%.4e", v.drag_per_length).c_str(),
+                 fmt("%.2e", v.steady_state_change).c_str());
 }
 
 }  // namespace monitor

@@ -24,6 +24,8 @@ struct MonitorView {
   double residual_mean = NAN, residual_max = NAN;                    // [-]
   double steps_per_s = NAN;      // solver steps per wall second [1/s]
   double eta_s = NAN;            // wall time left [s]
+  bool have_lattice = false;      // cylinder lattice quantities below are set
+  double superficial_velocity = NAN, drag_per_length = NAN, steady_state_change = NAN;
   int64_t snapshots_complete = 0, snapshots_incomplete = 0;
   int64_t messages_bad = 0, messages_foreign_run = 0, messages_before_run_info = 0;
 };

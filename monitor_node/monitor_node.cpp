@@ -1,6 +1,6 @@
 #include "monitor_node/monitor_node.hpp"
 
-#include "monitor_node/safe_decode.hpp"
+#include "node/safe_decode.hpp"
 #include "node/shutdown.hpp"
 
 #include <sphlcm/heartbeat_t.hpp>
@@ -57,6 +57,7 @@ const char* to_string(Input i) {
     case Input::Diagnostics: return "diagnostics";
     case Input::RunInfo: return "run_info";
     case Input::Heartbeat: return "heartbeat";
+    case Input::LatticeFlow: return "lattice_flow";
   }
   return "?";
 }
@@ -90,6 +91,7 @@ MonitorNode::MonitorNode(MonitorOptions options)
       lcm.subscribe(runtime_.channel(node::channel::kDiagnostics), &MonitorNode::on_diagnostics, this),
       lcm.subscribe(run_info_channel_, &MonitorNode::on_run_info, this),
       lcm.subscribe(runtime_.channel(node::channel::kHeartbeat), &MonitorNode::on_heartbeat, this),
+      lcm.subscribe(runtime_.channel(node::channel::kLatticeFlow), &MonitorNode::on_lattice_flow, this),
   };
 }
 
@@ -115,7 +117,7 @@ void MonitorNode::guarded(Input input, F&& body) {
 void MonitorNode::on_run_info(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   guarded(Input::RunInfo, [&] {
     sphlcm::run_info_t info;
-    if (!safe_decode(*rbuf, info)) {
+    if (!node::safe_decode(*rbuf, info)) {
       count_bad(Input::RunInfo);
       return;
     }
@@ -143,7 +145,7 @@ void MonitorNode::on_run_info(const lcm::ReceiveBuffer* rbuf, const std::string&
 
 void MonitorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   guarded(Input::State, [&] {
-    if (!safe_decode(*rbuf, chunk_)) {
+    if (!node::safe_decode(*rbuf, chunk_)) {
       count_bad(Input::State);
       return;
     }
@@ -169,7 +171,7 @@ void MonitorNode::on_state(const lcm::ReceiveBuffer* rbuf, const std::string&) {
 void MonitorNode::on_diagnostics(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   guarded(Input::Diagnostics, [&] {
     sphlcm::diagnostics_t d{};
-    if (!safe_decode(*rbuf, d)) {
+    if (!node::safe_decode(*rbuf, d)) {
       count_bad(Input::Diagnostics);
       return;
     }
@@ -195,13 +197,34 @@ void MonitorNode::on_diagnostics(const lcm::ReceiveBuffer* rbuf, const std::stri
 void MonitorNode::on_heartbeat(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   guarded(Input::Heartbeat, [&] {
     sphlcm::heartbeat_t hb;
-    if (!safe_decode(*rbuf, hb)) {
+    if (!node::safe_decode(*rbuf, hb)) {
       count_bad(Input::Heartbeat);
       return;
     }
     const auto ours = run_id();
     const bool ended = hb.state == sphlcm::heartbeat_t::DONE || hb.state == sphlcm::heartbeat_t::ERROR;
     if (ended && ours && hb.run_id == *ours && hb.node == kSolverNodeName) start_drain();
+  });
+}
+
+void MonitorNode::on_lattice_flow(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  guarded(Input::LatticeFlow, [&] {
+    sphlcm::lattice_flow_t m;
+    if (!node::safe_decode(*rbuf, m)) {
+      count_bad(Input::LatticeFlow);
+      return;
+    }
+    if (!run_) {
+      ++counters_.before_run_info;
+      return;
+    }
+    if (m.run_id != run_->id) {
+      ++counters_.foreign_run;
+      return;
+    }
+    if (!lattice_.empty() && m.step <= lattice_.back().step) return;  // duplicate or out of order
+    lattice_.push_back({m.t, m.step, m.superficial_velocity, m.drag_per_length, m.drag_coefficient,
+                        m.permeability, m.steady_state_change});
   });
 }
 
@@ -356,6 +379,12 @@ MonitorView MonitorNode::view() const {
     v.linf_rel = s.linf_rel;
     v.max_density_variation = s.max_density_variation;
   }
+  if (!lattice_.empty()) {
+    v.have_lattice = true;
+    v.superficial_velocity = lattice_.back().superficial_velocity;
+    v.drag_per_length = lattice_.back().drag_per_length;
+    v.steady_state_change = lattice_.back().steady_state_change;
+  }
   if (diagnostics_) {
     const auto& d = *diagnostics_;
     if (d.step > v.step) {
@@ -406,6 +435,15 @@ nlohmann::json MonitorNode::summary() const {
     }
     j["max_density_variation"] = number(s.max_density_variation);
   }
+  if (!lattice_.empty()) {
+    const LatticeSample& l = lattice_.back();
+    j["superficial_velocity"] = l.superficial_velocity;
+    j["drag_per_length"] = l.drag_per_length;
+    j["drag_coefficient_K"] = l.drag_coefficient;
+    j["permeability"] = l.permeability;
+    j["steady_state_change"] = number(l.steady_state_change);
+    j["lattice_series_length"] = lattice_.size();
+  }
   if (diagnostics_) {
     j["residual_mean"] = diagnostics_->residual_mean;
     j["residual_max"] = diagnostics_->residual_max;
@@ -434,6 +472,14 @@ void MonitorNode::write_outputs() const {
       out << s.t << ',' << s.step << ',' << s.l2_rel << ',' << s.linf_rel << ','
           << s.max_density_variation << '\n';
   });
+  if (!lattice_.empty())
+    write_atomically((dir / "lattice_vs_time.csv").string(), [&](std::ostream& out) {
+      out << "t_s,step,superficial_velocity_m_per_s,drag_per_length_n_per_m,drag_coefficient_k,"
+             "permeability_m2,steady_state_change\n";
+      for (const LatticeSample& l : lattice_)
+        out << l.t << ',' << l.step << ',' << l.superficial_velocity << ',' << l.drag_per_length << ','
+            << l.drag_coefficient << ',' << l.permeability << ',' << l.steady_state_change << '\n';
+    });
   if (!profile_) return;
   write_atomically((dir / "final_profile.csv").string(), [&](std::ostream& out) {
     out << "y_m,u_m_per_s,u_exact_m_per_s,particles\n";

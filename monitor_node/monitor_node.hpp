@@ -11,6 +11,7 @@
 #include "sph/profile.hpp"
 
 #include <sphlcm/diagnostics_t.hpp>
+#include <sphlcm/lattice_flow_t.hpp>
 #include <sphlcm/monitor_result_t.hpp>
 #include <sphlcm/state_chunk_t.hpp>
 
@@ -49,13 +50,24 @@ struct ErrorSample {
   double residual_mean = NAN, residual_max = NAN;  // diagnostics of this step, else the latest [-]
 };
 
+// Cylinder-lattice quantities over time, from the solver's lattice_flow_t.
+struct LatticeSample {
+  double t = 0;                       // [s]
+  int64_t step = 0;
+  double superficial_velocity = 0;    // mean u over the cell area [m/s]
+  double drag_per_length = 0;         // fluid force on the cylinder [N/m]
+  double drag_coefficient = 0;        // K = drag / (mu U_s) [-]
+  double permeability = 0;            // k = nu U_s / F [m^2]
+  double steady_state_change = 0;     // |U_s(t) - U_s(0.9 t)| / |U_s(t)| [-]
+};
+
 // Why run() returned.
 enum class EndReason { None, FinalSnapshot, SolverEnded, EndOfLog, Stopped, Timeout };
 const char* to_string(EndReason reason);
 
 // Channels the monitor listens on, for per-channel counters.
-enum class Input { State, Diagnostics, RunInfo, Heartbeat };
-inline constexpr size_t kInputs = 4;
+enum class Input { State, Diagnostics, RunInfo, Heartbeat, LatticeFlow };
+inline constexpr size_t kInputs = 5;
 const char* to_string(Input input);
 
 struct Counters {
@@ -91,6 +103,7 @@ class MonitorNode {
   // The followed run's config, from its run info; null before.
   const sph::Config* config() const { return run_ ? &run_->config : nullptr; }
   const std::vector<ErrorSample>& series() const { return series_; }
+  const std::vector<LatticeSample>& lattice_series() const { return lattice_; }
   // Binned profile of the last analysed snapshot (channel cases).
   const std::optional<sph::Profile>& last_profile() const { return profile_; }
   const std::optional<sphlcm::diagnostics_t>& last_diagnostics() const { return diagnostics_; }
@@ -114,6 +127,7 @@ class MonitorNode {
   void on_diagnostics(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_run_info(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_heartbeat(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_lattice_flow(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   // Runs a handler body; an exception must never escape into LCM.
   template <class F> void guarded(Input input, F&& body);
   void count_bad(Input input) { ++counters_.bad[static_cast<size_t>(input)]; }
@@ -136,6 +150,7 @@ class MonitorNode {
 
   std::optional<Run> run_;
   std::vector<ErrorSample> series_;
+  std::vector<LatticeSample> lattice_;
   std::optional<sph::Profile> profile_;
   std::optional<sphlcm::diagnostics_t> diagnostics_;
   Counters counters_;

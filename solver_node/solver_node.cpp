@@ -120,8 +120,9 @@ void SolverNode::publish_diagnostics(const sph::Diagnostics& d) {
   m.residual_max = d.residual_max;
   m.wall_time_per_step = step_wall_;
   m.particle_steps_per_s = particle_steps_per_s_;
-  runtime_.lcm().publish(runtime_.channel(node::channel::kDiagnostics), &m);
+  // Lattice quantities go first: a step's diagnostics message is its last.
   if (sim_.config().case_kind == sph::CaseKind::CylinderLattice) publish_lattice_flow();
+  runtime_.lcm().publish(runtime_.channel(node::channel::kDiagnostics), &m);
 }
 
 void SolverNode::publish_lattice_flow() {

@@ -3,6 +3,7 @@
 #include "run_capture.hpp"
 
 #include "node/channels.hpp"
+#include "solver_node/solver_node.hpp"
 
 #include <gtest/gtest.h>
 #include <lcm/eventlog.h>
@@ -113,4 +114,26 @@ TEST(monitor_log_replay, FileUrlGivesIdenticalNumbers) {
             1 + live.solver_summary["particles_across"].get<int>());
   EXPECT_FALSE(std::filesystem::exists(o.summary_json + ".tmp"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(monitor_lattice, FollowsFluxAndDragOfACylinderLatticeRun) {
+  auto lcm = std::make_shared<lcm::LCM>("memq://");
+  monitor::MonitorNode monitor(monitor_test::monitor_options(lcm));
+  solver::SolverOptions opt;
+  opt.node.shared_lcm = lcm;
+  opt.progress = false;
+  const auto config = sph::Config::load(
+      std::string(SPHLCM_SOURCE_DIR) + "/config/cylinder_lattice_re003.yaml",
+      {"geometry.spacing=4e-3", "time.t_end=2", "output.diagnostics_every=5", "output.state_every=20"});
+  solver::SolverNode solver(config, opt);
+  ASSERT_EQ(solver.run(), solver::kOk);
+  ASSERT_EQ(monitor.run(), monitor::kOk);
+  const nlohmann::json s = monitor.summary(), ref = solver.summary("ok");
+  EXPECT_EQ(s["case"], "cylinder_lattice");
+  for (const char* key : {"superficial_velocity", "drag_per_length", "drag_coefficient_K", "permeability"})
+    EXPECT_DOUBLE_EQ(s[key].get<double>(), ref[key].get<double>()) << key;
+  // One lattice sample per diagnostics message: step 0, every 5 steps, the last.
+  const long steps = solver.simulation().step();
+  EXPECT_EQ(monitor.lattice_series().size(), static_cast<size_t>(steps / 5 + 1 + (steps % 5 ? 1 : 0)));
+  EXPECT_GT(monitor.lattice_series().back().superficial_velocity, 0.0);
 }

@@ -1,18 +1,19 @@
 // Decoding untrusted LCM payloads. The generated decode trusts counts: a huge
 // array count allocates gigabytes before it notices the payload is short, a
 // negative string length throws, and INT32_MIN wraps to a 2 GB read past the
-// buffer. So every monitor handler decodes through here, which checks the
+// buffer. So every node decodes received bytes through here, which checks the
 // counts against the bytes present first.
 #pragma once
 
 #include <lcm/lcm-cpp.hpp>
 #include <sphlcm/heartbeat_t.hpp>
+#include <sphlcm/lattice_flow_t.hpp>
 #include <sphlcm/run_info_t.hpp>
 #include <sphlcm/state_chunk_t.hpp>
 
 #include <exception>
 
-namespace monitor {
+namespace node {
 
 // Types of fixed size (no strings, no arrays): decode's own checks suffice.
 template <class T>
@@ -25,6 +26,7 @@ bool counts_fit(const lcm::ReceiveBuffer&, const T&) {
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::state_chunk_t&);
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::run_info_t&);
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::heartbeat_t&);
+bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::lattice_flow_t&);
 
 // True when the payload is exactly one well-formed T (fingerprint included).
 // Never throws.
@@ -39,4 +41,4 @@ bool safe_decode(const lcm::ReceiveBuffer& rbuf, T& msg) {
   }
 }
 
-}  // namespace monitor
+}  // namespace node

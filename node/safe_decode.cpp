@@ -1,9 +1,9 @@
-#include "monitor_node/safe_decode.hpp"
+#include "node/safe_decode.hpp"
 
 #include <cstdint>
 #include <initializer_list>
 
-namespace monitor {
+namespace node {
 
 namespace {
 // A field of the wire layout: a fixed number of bytes, or a string (int32
@@ -53,9 +53,17 @@ bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::run_info_t&) {
   return fields_fit(rbuf, {kFingerprint, 8, 8, 8, kString, kString, kString, kString, 4, 4});
 }
 
+bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::lattice_flow_t&) {
+  // utime run_id step t | seven doubles | nbins, then y u_mid u_edge
+  uint64_t pos = 0;
+  if (!fields_fit(rbuf, {kFingerprint, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 4}, &pos)) return false;
+  const int32_t n = read_int32(static_cast<const uint8_t*>(rbuf.data) + pos - 4);
+  return n >= 0 && static_cast<uint64_t>(n) * 3 * 8 <= rbuf.data_size - pos;
+}
+
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::heartbeat_t&) {
   // utime node pid state text run_id
   return fields_fit(rbuf, {kFingerprint, 8, kString, 4, 1, kString, 8});
 }
 
-}  // namespace monitor
+}  // namespace node
