@@ -21,7 +21,7 @@ sph:
   density: summation
   wall: adami
 time:
-  t_end: 3000.0       # s; dt = 0.125 h^2/nu = 1.125 s, about 2700 steps
+  t_end: 4500.0       # s; dt = 0.125 h^2/nu = 1.125 s, 4000 steps
 output:
   state_every: 100
   diagnostics_every: 10

@@ -3,4 +3,5 @@ sphlcm_test(test_sph_unit
           test_config.cpp test_pair_terms.cpp test_lattice.cpp test_threads.cpp
   LIBS sph)
 sphlcm_test(test_sph_channel SOURCES test_channel.cpp LIBS sph)
-sphlcm_test(test_sph_validation SOURCES test_channel_validation.cpp LIBS sph LABELS validation)
+sphlcm_test(test_sph_validation SOURCES test_channel_validation.cpp test_lattice_validation.cpp
+  LIBS sph LABELS validation)

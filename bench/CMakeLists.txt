@@ -1,0 +1,4 @@
+# sph_bench: throughput of the SPH core (a plain CLI that prints a table).
+add_executable(sph_bench sph_bench.cpp)
+target_link_libraries(sph_bench PRIVATE sph solver_node_lib)
+target_compile_definitions(sph_bench PRIVATE SPHLCM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
