@@ -60,6 +60,10 @@ def main():
         cmd = ["build/bin/solver_node", "--config", args.config, "--lcm-url", "memq://", "--no-progress"]
         for s in sets:
             cmd += ["--set", s]
+        if os.path.exists(summary):  # an interrupted run is no result: run it again
+            with open(summary) as f:
+                if json.load(f).get("status") == "interrupted":
+                    os.remove(summary)
         if not os.path.exists(summary):
             env = dict(os.environ, OMP_NUM_THREADS="1")
             proc = subprocess.run([args.bin] + cmd[1:] + ["--summary-json", summary], cwd=ROOT,
