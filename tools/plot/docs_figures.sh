@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Fills docs/figures/ (PNG only, to keep the repository small; the SVGs stay
+# in the sweep folders) from the shipped sweeps' output in runs/sweeps/.
+# Run the sweeps first (docs/results.md gives each command). A sweep that
+# has not been run is skipped with a note.
+#   tools/plot/docs_figures.sh [BUILD_DIR]   (default build)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bin=${1:-build}/bin; sweeps=runs/sweeps; fig=docs/figures
+rm -rf "$fig"; mkdir -p "$fig"  # only what this script makes
+
+# sweep_figures SWEEP PREFIX FIGURE...: sph_plot the sweep, copy FIGURE.png as PREFIX_FIGURE.png.
+sweep_figures() {
+  local sweep=$1 prefix=$2; shift 2
+  if [ ! -f "$sweeps/$sweep/results.csv" ]; then echo "skipped $sweep: not run"; return; fi
+  "$bin/sph_plot" "$sweeps/$sweep" > /dev/null
+  for f in "$@"; do cp "$sweeps/$sweep/plots/$f.png" "$fig/${prefix}_$f.png"; done
+}
+# run_figure SWEEP POINT FIGURE NAME: sph_plot one point's run folder, copy FIGURE.png as NAME.png.
+run_figure() {
+  local run=$sweeps/$1/runs/$2
+  if [ ! -f "$run/solver_summary.json" ]; then echo "skipped $1/$2: not run"; return; fi
+  "$bin/sph_plot" "$run" > /dev/null
+  cp "$run/plots/$3.png" "$fig/$4.png"
+}
+
+sweep_figures poiseuille_sound_speed poiseuille l2_rel_vs_c linf_rel_vs_c
+sweep_figures poiseuille_smoothing_length poiseuille l2_rel_vs_h_over_dx
+sweep_figures couette_sound_speed couette l2_rel_vs_c
+sweep_figures cylinder_lattice_sound_speed lattice superficial_velocity_vs_c
+sweep_figures cylinder_lattice_smoothing_length lattice superficial_velocity_vs_h_over_dx
+p=particles_across_50-density_summation-pressure_gradient_
+run_figure poiseuille_sound_speed ${p}asymmetric-sound_speed_factor_1 final_profile poiseuille_50_asymmetric_c1_final_profile
+run_figure poiseuille_sound_speed ${p}symmetric-sound_speed_factor_16 errors_vs_time poiseuille_50_symmetric_c16_errors_vs_time
+run_figure cylinder_lattice_sound_speed pressure_gradient_asymmetric-sound_speed_0.01 speed_field lattice_asymmetric_c0.01_speed_field
+ls -l "$fig"

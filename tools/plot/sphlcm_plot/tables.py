@@ -1,0 +1,18 @@
+"""Reading the CSV files the tools write, numbers as floats where they parse."""
+import csv
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def column(rows, name):
+    return [number(r[name]) for r in rows]

@@ -1,0 +1,1 @@
+"""sph_sweep: runs a grid of solver configurations as recorded sph_launch runs."""
