@@ -203,6 +203,7 @@ void MonitorNode::on_heartbeat(const lcm::ReceiveBuffer* rbuf, const std::string
     }
     const auto ours = run_id();
     const bool ended = hb.state == sphlcm::heartbeat_t::DONE || hb.state == sphlcm::heartbeat_t::ERROR;
+    if (ours && hb.run_id == *ours && hb.node == kSolverNodeName) solver_heard_ = Clock::now();
     if (ended && ours && hb.run_id == *ours && hb.node == kSolverNodeName) start_drain();
   });
 }
@@ -352,7 +353,11 @@ void MonitorNode::finish() {
 
 std::string MonitorNode::status() const {
   if (final_analysed_) return "ok";
-  return end_reason_ == EndReason::Stopped ? "interrupted" : "incomplete";
+  // Heartbeats come at 1 Hz: 3 s of silence before the stop means the solver
+  // was gone (killed) and it is the run that ended early, not the monitor.
+  const bool solver_gone =
+      solver_heard_ && std::chrono::duration<double>(Clock::now() - *solver_heard_).count() > 3.0;
+  return end_reason_ == EndReason::Stopped && !solver_gone ? "interrupted" : "incomplete";
 }
 
 MonitorView MonitorNode::view() const {

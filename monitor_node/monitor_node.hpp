@@ -158,6 +158,9 @@ class MonitorNode {
   int64_t final_step_ = 0;
   std::optional<Clock::time_point> drain_until_;
   Clock::time_point last_progress_;
+  // Last heartbeat of our run's solver: stopped long after it went silent
+  // (the solver died), the run is "incomplete", not "interrupted".
+  std::optional<Clock::time_point> solver_heard_;
   // First and latest step heard of, for rates when diagnostics carry none.
   struct Seen {
     Clock::time_point wall;

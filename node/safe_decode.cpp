@@ -61,6 +61,14 @@ bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::lattice_flow_t&) {
   return n >= 0 && static_cast<uint64_t>(n) * 3 * 8 <= rbuf.data_size - pos;
 }
 
+bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::monitor_result_t&) {
+  // utime run_id step t | nbins, then y u_sph u_exact | five doubles, three int64
+  uint64_t pos = 0;
+  if (!fields_fit(rbuf, {kFingerprint, 8, 8, 8, 8, 4}, &pos)) return false;
+  const int32_t n = read_int32(static_cast<const uint8_t*>(rbuf.data) + pos - 4);
+  return n >= 0 && static_cast<uint64_t>(n) * 3 * 8 + 8 * 8 <= rbuf.data_size - pos;
+}
+
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::heartbeat_t&) {
   // utime node pid state text run_id
   return fields_fit(rbuf, {kFingerprint, 8, kString, 4, 1, kString, 8});

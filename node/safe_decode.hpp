@@ -8,6 +8,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sphlcm/heartbeat_t.hpp>
 #include <sphlcm/lattice_flow_t.hpp>
+#include <sphlcm/monitor_result_t.hpp>
 #include <sphlcm/run_info_t.hpp>
 #include <sphlcm/state_chunk_t.hpp>
 
@@ -27,6 +28,7 @@ bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::state_chunk_t&);
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::run_info_t&);
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::heartbeat_t&);
 bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::lattice_flow_t&);
+bool counts_fit(const lcm::ReceiveBuffer& rbuf, const sphlcm::monitor_result_t&);
 
 // True when the payload is exactly one well-formed T (fingerprint included).
 // Never throws.

@@ -1,4 +1,4 @@
-add_library(solver_node_lib solver_node.cpp)
+add_library(solver_node_lib solver_node.cpp checkpoint.cpp)
 target_include_directories(solver_node_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(solver_node_lib PUBLIC sph node_runtime nlohmann_json::nlohmann_json)
 add_executable(solver_node main.cpp)

@@ -44,6 +44,47 @@ SolverNode::SolverNode(const sph::Config& config, SolverOptions options)
   chunk_.kind.reserve(chunk);
 }
 
+void SolverNode::restore(const Checkpoint& c) {
+  if (c.fluid != sim_.particles().fluid)
+    throw std::invalid_argument("checkpoint holds " + std::to_string(c.fluid) +
+                                " fluid particles, the case builds " + std::to_string(sim_.particles().fluid));
+  sim_.restore(c.step, c.t, c.last_dt, c.x, c.y, c.u, c.v, c.rho, c.m);
+  run_id_ = c.run_id;
+  start_utime_ = c.start_utime;
+  chunk_.run_id = run_id_;
+  runtime_.set_run_id(run_id_);
+}
+
+Checkpoint SolverNode::checkpoint() const {
+  const sph::Particles& P = sim_.particles();
+  Checkpoint c;
+  c.run_id = run_id_;
+  c.start_utime = start_utime_;
+  c.step = sim_.step();
+  c.t = sim_.time();
+  c.last_dt = sim_.last_dt();
+  c.fluid = P.fluid;
+  c.config_yaml = config_yaml_;
+  c.x = P.x;
+  c.y = P.y;
+  c.u = P.u;
+  c.v = P.v;
+  c.rho = P.rho;
+  c.m = P.m;
+  return c;
+}
+
+void SolverNode::save_checkpoint() {
+  try {
+    write_checkpoint(options_.checkpoint_dir, checkpoint());
+    ++checkpoints_written_;
+  } catch (const CheckpointError& e) {  // a full disk must not end the run
+    ++checkpoint_failures_;
+    std::fprintf(stderr, "solver_node: warning: checkpoint at step %ld not written (%s); keeping the previous one\n",
+                 sim_.step(), e.what());
+  }
+}
+
 double SolverNode::wall_seconds() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
@@ -195,6 +236,10 @@ nlohmann::json SolverNode::summary(const std::string& status) const {
   j["max_density_variation"] = d.max_density_variation;
   j["residual_mean"] = d.residual_mean;
   j["residual_max"] = d.residual_max;
+  if (!options_.checkpoint_dir.empty()) {
+    j["checkpoints_written"] = checkpoints_written_;
+    j["checkpoint_failures"] = checkpoint_failures_;
+  }
   if (c.case_kind == sph::CaseKind::CylinderLattice) {
     const sph::LatticeFlow f = sph::lattice_flow(sim_.particles(), c);
     j["superficial_velocity"] = f.superficial_velocity;
@@ -271,6 +316,7 @@ int SolverNode::run() {
                    sim_.step(), sim_.time(), d.max_density_variation);
       break;
     }
+    if (!options_.checkpoint_dir.empty() && sim_.at_checkpoint_step()) save_checkpoint();
     if (last || sim_.step() % out.state_every == 0) publish_state();
     if (last || sim_.step() % out.diagnostics_every == 0) publish_diagnostics(d);
     if (std::chrono::duration<double>(Clock::now() - last_info_).count() >= out.run_info_period)

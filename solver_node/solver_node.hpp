@@ -3,6 +3,7 @@
 #pragma once
 
 #include "node/runtime.hpp"
+#include "solver_node/checkpoint.hpp"
 #include "sph/config.hpp"
 #include "sph/simulation.hpp"
 
@@ -28,12 +29,23 @@ struct SolverOptions {
   std::string summary_json;  // where to write the summary; empty: nowhere
   std::string profile_csv;   // where to write the final binned profile; empty: nowhere
   bool progress = true;      // progress lines on stderr
+  // Folder for restart checkpoints (every output.checkpoint_every steps);
+  // empty: none. Checked with prepare_checkpoint_dir() by the caller.
+  std::string checkpoint_dir;
 };
 
 class SolverNode {
  public:
   // Throws sph::ConfigError for a config the case builder rejects.
   SolverNode(const sph::Config& config, SolverOptions options);
+
+  // Continues the run saved in `c` (same run id, step, time and state);
+  // call before run(). Throws std::invalid_argument if it does not fit the config.
+  void restore(const Checkpoint& c);
+  // The current state as a checkpoint.
+  Checkpoint checkpoint() const;
+  long checkpoints_written() const { return checkpoints_written_; }
+  long checkpoint_failures() const { return checkpoint_failures_; }
 
   // Runs to t_end (or a stop request, or divergence); returns the exit code.
   int run();
@@ -52,6 +64,7 @@ class SolverNode {
   bool diverged(const sph::Diagnostics& d) const;
   void write_summary(const std::string& status) const;
   void write_profile() const;
+  void save_checkpoint();
   double wall_seconds() const;
 
   SolverOptions options_;
@@ -66,6 +79,7 @@ class SolverNode {
   long rate_mark_step_ = 0;
   double step_wall_ = 0, particle_steps_per_s_ = 0;
   sphlcm::state_chunk_t chunk_;  // reused: no allocation per snapshot
+  long checkpoints_written_ = 0, checkpoint_failures_ = 0;
   sph::SteadyStateIndicator steady_;  // superficial velocity history (lattice)
 };
 

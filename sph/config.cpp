@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -106,6 +107,9 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
 Config Config::load(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root;
   {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+      throw ConfigError(path + ": cannot open config file: not a regular file");
     std::ifstream file(path);
     if (!file) throw ConfigError(path + ": cannot open config file");
     try {

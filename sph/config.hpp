@@ -121,12 +121,14 @@ struct OutputConfig {
   int chunk_particles = 1500;     // particles per state chunk (~74 KB) [-]
   double run_info_period = 2.0;   // repeat run info every this many seconds [s]
   double progress_period = 2.0;   // progress line on stderr every this many seconds [s]
+  int checkpoint_every = 0;       // write a restart checkpoint every K steps; 0 = never [-]
   template <class V> void visit(V& v) {
     v.field("state_every", state_every, at_least(1));
     v.field("diagnostics_every", diagnostics_every, at_least(1));
     v.field("chunk_particles", chunk_particles, between(1, 4000));
     v.field("run_info_period", run_info_period, positive());
     v.field("progress_period", progress_period, positive());
+    v.field("checkpoint_every", checkpoint_every, non_negative());
   }
 };
 

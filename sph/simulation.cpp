@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace sph {
 
@@ -59,10 +61,49 @@ double Simulation::next_dt() const {
 
 void Simulation::advance() {
   const double dt = next_dt();
-  integrator_.step(setup_.particles, dt, [this](Particles& P) { evaluate(P); });
+  // A checkpoint step ends with freshly built neighbour lists, the lists a
+  // run resumed from its checkpoint starts with: sums then run in the same
+  // order in both, and the resumed run stays bit-identical.
+  const long k = config_.output.checkpoint_every;
+  const bool rebuild = k > 0 && (step_ + 1) % k == 0;
+  int calls = 0;
+  integrator_.step(setup_.particles, dt, [&](Particles& P) {
+    if (rebuild && ++calls == 2) grid_->build(P.x, P.y);
+    evaluate(P);
+  });
   last_dt_ = dt;
   ++step_;
   t_ = (config_.time.t_end - t_ == dt) ? config_.time.t_end : t_ + dt;
+}
+
+bool Simulation::at_checkpoint_step() const {
+  const long k = config_.output.checkpoint_every;
+  return k > 0 && step_ > 0 && step_ % k == 0;
+}
+
+void Simulation::restore(long step, double t, double last_dt, const Eigen::ArrayXd& x,
+                         const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
+                         const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m) {
+  Particles& P = setup_.particles;
+  const Eigen::Index n = P.size();
+  for (const Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m})
+    if (a->size() != n)
+      throw std::invalid_argument("checkpoint holds " + std::to_string(a->size()) +
+                                  " particles, the case builds " + std::to_string(n));
+  if (step < 0 || !(t >= 0) || t > config_.time.t_end)
+    throw std::invalid_argument("checkpoint step/time out of range (step " + std::to_string(step) +
+                                ", t " + std::to_string(t) + " s)");
+  P.x = x;
+  P.y = y;
+  P.u = u;
+  P.v = v;
+  P.rho = rho;
+  P.m = m;
+  step_ = step;
+  t_ = t;
+  last_dt_ = last_dt;
+  grid_->build(P.x, P.y);
+  evaluate(P);
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -35,6 +35,20 @@ class Simulation {
   const Particles& particles() const { return setup_.particles; }
   double sound_speed() const { return c_; }
 
+  // Restart from saved primary state (a checkpoint): positions, velocities,
+  // densities and masses of every particle, in the order the case builds
+  // them. Rebuilds the neighbour lists and evaluates once, as the step that
+  // wrote the checkpoint did (see advance()), so the run continues bit for
+  // bit. Throws std::invalid_argument if the sizes do not match the case.
+  void restore(long step, double t, double last_dt, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+               const Eigen::ArrayXd& u, const Eigen::ArrayXd& v, const Eigen::ArrayXd& rho,
+               const Eigen::ArrayXd& m);
+  // True when the step just taken is a checkpoint step (output.checkpoint_every).
+  bool at_checkpoint_step() const;
+
+  // Neighbour-list builds so far (tests).
+  long neighbor_list_builds() const { return grid_->builds(); }
+
   Diagnostics diagnostics() const;
   // Channel cases: binned profile with the exact values at the current time.
   std::optional<Profile> profile() const;

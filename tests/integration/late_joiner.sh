@@ -10,10 +10,10 @@ bin=$1; cfg=$2; tmp=$3
 ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
 "$bin/solver_node" --config "$cfg" --no-progress --set geometry.particles_across=12 \
-  --set time.t_end=0.4 --set output.state_every=20 --set output.run_info_period=0.5 \
+  --set time.t_end=1.5 --set output.state_every=50 --set output.run_info_period=0.5 \
   --set time.dt=1e-4 --summary-json "$tmp/solver.json" > "$tmp/solver.out" 2>&1 &
 solver=$!
-sleep 1.5   # the first run info and snapshots are gone by now
+sleep 1.0   # the first run info and snapshots are gone by now (the run takes ~5-10 s)
 "$bin/monitor_node" --quiet --timeout 60 --summary-json "$tmp/monitor.json" > "$tmp/monitor.out" 2>&1
 wait $solver
 INNER

@@ -1,0 +1,38 @@
+# libFuzzer target over every decode path (fuzz_decode.cpp). Needs clang++
+# (libFuzzer ships with it); without clang++ nothing here is built.
+find_program(SPHLCM_CLANGXX clang++)
+add_executable(fuzz_make_corpus make_corpus.cpp)
+target_link_libraries(fuzz_make_corpus PRIVATE sphlcm_lcmtypes)
+if(NOT SPHLCM_CLANGXX)
+  message(STATUS "fuzz: clang++ not found, fuzz_decode not built")
+  return()
+endif()
+
+set(fuzzer ${CMAKE_BINARY_DIR}/bin/fuzz_decode)
+set(fuzz_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_decode.cpp
+  ${CMAKE_SOURCE_DIR}/node/safe_decode.cpp
+  ${CMAKE_SOURCE_DIR}/sph/config.cpp
+  ${CMAKE_SOURCE_DIR}/sph/config_schema.cpp)
+add_custom_command(
+  OUTPUT ${fuzzer}
+  COMMAND ${SPHLCM_CLANGXX} -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -std=c++17 -O1 -g
+          -I${CMAKE_SOURCE_DIR} -I${CMAKE_BINARY_DIR}/generated/lcmtypes -I${CMAKE_BINARY_DIR}/generated
+          -I${LCM_INCLUDE_DIR}
+          ${fuzz_sources} -lyaml-cpp ${LCM_LIBRARY} -o ${fuzzer}
+  DEPENDS ${fuzz_sources} ${CMAKE_SOURCE_DIR}/node/safe_decode.hpp ${CMAKE_SOURCE_DIR}/sph/config.hpp
+          ${CMAKE_SOURCE_DIR}/sph/config_schema.hpp sphlcm_lcmtypes_gen
+  COMMENT "clang++ -fsanitize=fuzzer fuzz_decode"
+  VERBATIM)
+add_custom_target(fuzz_decode ALL DEPENDS ${fuzzer})
+
+# Bounded run (label fuzz; part of ./scripts/test, which excludes only validation).
+# SPHLCM_FUZZ_SECONDS sets the length.
+# The top level calls enable_testing() after the optional folders.
+enable_testing()
+set(SPHLCM_FUZZ_SECONDS 20 CACHE STRING "seconds the fuzz test runs fuzz_decode")
+add_test(NAME fuzz_decode
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${fuzzer} $<TARGET_FILE:fuzz_make_corpus>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work ${SPHLCM_FUZZ_SECONDS})
+set_tests_properties(fuzz_decode PROPERTIES LABELS fuzz TIMEOUT 120)

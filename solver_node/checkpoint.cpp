@@ -1,0 +1,163 @@
+#include "solver_node/checkpoint.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace solver {
+
+namespace {
+constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '1'};
+constexpr uint32_t kVersion = 1, kByteOrder = 0x01020304;
+
+uint64_t fnv1a(const char* p, size_t n) {
+  uint64_t h = 1469598103934665603ULL;
+  for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
+  return h;
+}
+
+template <class T> void put(std::string& b, const T& v) { b.append(reinterpret_cast<const char*>(&v), sizeof v); }
+
+struct Reader {
+  const std::string& b;
+  const std::string& path;
+  size_t pos = 0;
+  void need(size_t n) const {
+    if (n > b.size() - pos) throw CheckpointError(path + ": truncated checkpoint");
+  }
+  template <class T> T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, b.data() + pos, sizeof v);
+    pos += sizeof v;
+    return v;
+  }
+  void array(Eigen::ArrayXd& a, int32_t n) {
+    need(static_cast<size_t>(n) * sizeof(double));
+    a.resize(n);
+    std::memcpy(a.data(), b.data() + pos, static_cast<size_t>(n) * sizeof(double));
+    pos += static_cast<size_t>(n) * sizeof(double);
+  }
+};
+
+std::string errno_text() { return std::strerror(errno); }
+}  // namespace
+
+std::string checkpoint_file(const std::string& dir) { return dir + "/checkpoint.bin"; }
+
+void prepare_checkpoint_dir(const std::string& dir) {
+  struct stat st;
+  if (stat(dir.c_str(), &st) != 0) {
+    if (errno != ENOENT || mkdir(dir.c_str(), 0777) != 0)
+      throw std::invalid_argument("--checkpoint-dir " + dir + ": cannot create the folder: " + errno_text());
+  } else if (!S_ISDIR(st.st_mode)) {
+    throw std::invalid_argument("--checkpoint-dir " + dir + ": exists and is not a folder");
+  }
+  const std::string probe = dir + "/.checkpoint-probe";
+  const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::invalid_argument("--checkpoint-dir " + dir + ": cannot write there: " + errno_text());
+  close(fd);
+  unlink(probe.c_str());
+}
+
+void write_checkpoint(const std::string& dir, const Checkpoint& c) {
+  const int32_t n = static_cast<int32_t>(c.x.size());
+  std::string b;
+  b.reserve(96 + c.config_yaml.size() + 6 * sizeof(double) * static_cast<size_t>(n));
+  b.append(kMagic, sizeof kMagic);
+  put(b, kVersion);
+  put(b, kByteOrder);
+  put(b, c.run_id);
+  put(b, c.start_utime);
+  put(b, c.step);
+  put(b, c.t);
+  put(b, c.last_dt);
+  put(b, n);
+  put(b, c.fluid);
+  put(b, static_cast<uint64_t>(c.config_yaml.size()));
+  b += c.config_yaml;
+  for (const Eigen::ArrayXd* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) {
+    if (a->size() != n) throw CheckpointError("checkpoint arrays differ in size");
+    b.append(reinterpret_cast<const char*>(a->data()), static_cast<size_t>(n) * sizeof(double));
+  }
+  put(b, fnv1a(b.data(), b.size()));
+
+  const std::string path = checkpoint_file(dir), tmp = path + ".tmp";
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw CheckpointError(tmp + ": cannot open: " + errno_text());
+  size_t done = 0;
+  while (done < b.size()) {
+    const ssize_t w = ::write(fd, b.data() + done, b.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const std::string why = w < 0 ? errno_text() : "no progress";
+      close(fd);
+      unlink(tmp.c_str());
+      throw CheckpointError(tmp + ": write failed: " + why);
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (fsync(fd) != 0) {
+    const std::string why = errno_text();
+    close(fd);
+    unlink(tmp.c_str());
+    throw CheckpointError(tmp + ": fsync failed: " + why);
+  }
+  if (close(fd) != 0) {
+    unlink(tmp.c_str());
+    throw CheckpointError(tmp + ": close failed: " + errno_text());
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = errno_text();
+    unlink(tmp.c_str());
+    throw CheckpointError("cannot rename " + tmp + " to " + path + ": " + why);
+  }
+  const int dfd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {  // make the rename itself durable
+    fsync(dfd);
+    close(dfd);
+  }
+}
+
+Checkpoint read_checkpoint(const std::string& dir) {
+  const std::string path = checkpoint_file(dir);
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0) throw CheckpointError(path + ": no checkpoint: " + errno_text());
+  if (!S_ISREG(st.st_mode)) throw CheckpointError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(path + ": cannot open");
+  const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (b.size() < sizeof kMagic + 8 || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(path + ": not a solver_node checkpoint (bad magic)");
+  uint64_t sum;
+  std::memcpy(&sum, b.data() + b.size() - sizeof sum, sizeof sum);
+  if (b.size() < sizeof kMagic + 8 + sizeof sum || fnv1a(b.data(), b.size() - sizeof sum) != sum)
+    throw CheckpointError(path + ": checksum mismatch (truncated or corrupt)");
+  Reader r{b, path, sizeof kMagic};
+  if (r.get<uint32_t>() != kVersion) throw CheckpointError(path + ": unsupported checkpoint version");
+  if (r.get<uint32_t>() != kByteOrder) throw CheckpointError(path + ": written on a machine of other byte order");
+  Checkpoint c;
+  c.run_id = r.get<int64_t>();
+  c.start_utime = r.get<int64_t>();
+  c.step = r.get<int64_t>();
+  c.t = r.get<double>();
+  c.last_dt = r.get<double>();
+  const int32_t n = r.get<int32_t>();
+  c.fluid = r.get<int32_t>();
+  if (n < 0 || c.fluid < 0 || c.fluid > n) throw CheckpointError(path + ": bad particle counts");
+  const uint64_t len = r.get<uint64_t>();
+  r.need(len);
+  c.config_yaml = b.substr(r.pos, len);
+  r.pos += len;
+  for (Eigen::ArrayXd* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) r.array(*a, n);
+  if (r.pos + sizeof sum != b.size()) throw CheckpointError(path + ": trailing bytes");
+  return c;
+}
+
+}  // namespace solver

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# Bad input, table-driven: config files, --set options, checkpoint options and
+# launch files. Every case must exit 2 with ONE message line that names the
+# source (file or --set option), the key's dotted path and what was expected,
+# and must create nothing on disk (summary, checkpoint dir, run dir, cwd).
+# Usage: bad_input.sh BIN_DIR SOURCE_DIR
+set -u
+bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+cfgdir=$tmp/cfg; out=$tmp/out; work=$tmp/cwd
+mkdir -p "$cfgdir" "$out" "$work"
+pass=0; fail=0
+poi=$src/config/poiseuille.yaml
+cyl=$src/config/cylinder_lattice.yaml
+
+# file NAME TEXT: writes a config/launch file into $cfgdir
+file() { printf '%s' "$2" > "$cfgdir/$1"; }
+
+# check NAME FRAGMENTS -- COMMAND...: FRAGMENTS is a |-separated list of texts
+# the single message line must all contain.
+check() {
+  local name=$1 frags=$2; shift 3
+  local text rc lines ok=1 why=""
+  text=$(cd "$work" && "$@" 2>&1); rc=$?
+  lines=$(grep -c . <<<"$text")
+  [ "$rc" = 2 ] || { ok=0; why+=" exit $rc (want 2);"; }
+  [ "$lines" = 1 ] || { ok=0; why+=" $lines lines (want 1);"; }
+  IFS='|' read -ra parts <<<"$frags"
+  for f in "${parts[@]}"; do grep -qF -- "$f" <<<"$text" || { ok=0; why+=" no '$f';"; }; done
+  if [ -n "$(ls -A "$out")" ] || [ -n "$(ls -A "$work")" ]; then
+    ok=0; why+=" created: $(cd "$tmp" && find out cwd -mindepth 1 | tr '\n' ' ');"
+    rm -rf "${out:?}"/* "${work:?}"/*
+  fi
+  if [ $ok = 1 ]; then pass=$((pass + 1)); echo "ok   $name: $text"
+  else fail=$((fail + 1)); echo "FAIL $name:$why output: $text"; fi
+}
+
+solver() { "$bin/solver_node" --lcm-url memq:// --no-progress --summary-json "$out/summary.json" \
+             --profile-csv "$out/profile.csv" "$@"; }
+solver_ck() { solver --checkpoint-dir "$out/ckpt" "$@"; }
+
+# --- config files ----------------------------------------------------------
+file unknown_top.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nbogus: 1\n'
+check unknown_top_key "unknown_top.yaml|bogus|unknown key" -- solver_ck --config "$cfgdir/unknown_top.yaml"
+file unknown_nested.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nsph: {pressure_gradeint: symmetric}\n'
+check unknown_nested_key "unknown_nested.yaml|sph.pressure_gradeint|unknown key" -- solver_ck --config "$cfgdir/unknown_nested.yaml"
+file type_h.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nsph: {h_over_dx: abc}\n'
+check wrong_type_number "type_h.yaml|sph.h_over_dx|expected" -- solver_ck --config "$cfgdir/type_h.yaml"
+file type_int.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\ngeometry: {particles_across: 4.5}\n'
+check wrong_type_integer "type_int.yaml|geometry.particles_across|expected" -- solver_ck --config "$cfgdir/type_int.yaml"
+file type_list.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\ntime: {t_end: [1, 2]}\n'
+check wrong_type_list "type_list.yaml|time.t_end|expected" -- solver_ck --config "$cfgdir/type_list.yaml"
+file type_section.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nsph: 3\n'
+check section_not_a_map "type_section.yaml|sph|expected" -- solver_ck --config "$cfgdir/type_section.yaml"
+file c_zero.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nsph: {sound_speed: 0}\n'
+check sound_speed_zero "c_zero.yaml|sph.sound_speed|> 0" -- solver_ck --config "$cfgdir/c_zero.yaml"
+file h_zero.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\nsph: {h_over_dx: 0}\n'
+check h_over_dx_zero "h_zero.yaml|sph.h_over_dx|expected" -- solver_ck --config "$cfgdir/h_zero.yaml"
+file n3.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\ngeometry: {particles_across: 3}\n'
+check particles_across_3 "n3.yaml|geometry.particles_across|>= 4" -- solver_ck --config "$cfgdir/n3.yaml"
+file tend0.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\ntime: {t_end: 0}\n'
+check t_end_zero "tend0.yaml|time.t_end|> 0" -- solver_ck --config "$cfgdir/tend0.yaml"
+file nocase.yaml $'forcing: {body_force: 1e-4}\n'
+check case_missing "nocase.yaml|case|missing" -- solver_ck --config "$cfgdir/nocase.yaml"
+file badcase.yaml $'case: channel\nforcing: {body_force: 1e-4}\n'
+check case_unknown "badcase.yaml|case|poiseuille" -- solver_ck --config "$cfgdir/badcase.yaml"
+file couette0.yaml $'case: couette\n'
+check couette_without_wall_velocity "couette0.yaml|forcing.wall_velocity|non-zero" -- solver_ck --config "$cfgdir/couette0.yaml"
+file malformed.yaml $'case: poiseuille\nsph: [1,\n'
+check malformed_yaml "malformed.yaml|malformed YAML|line" -- solver_ck --config "$cfgdir/malformed.yaml"
+file empty.yaml ''
+check empty_file "empty.yaml|empty" -- solver_ck --config "$cfgdir/empty.yaml"
+file list.yaml $'- case\n- poiseuille\n'
+check top_level_list "list.yaml|expected a YAML map" -- solver_ck --config "$cfgdir/list.yaml"
+check missing_file "/no/such/case.yaml|cannot open" -- solver_ck --config /no/such/case.yaml
+check directory_as_config "$cfgdir|not a regular file" -- solver_ck --config "$cfgdir"
+file fixed_dt.yaml $'case: poiseuille\nforcing: {body_force: 1e-4}\ntime: {dt: 0.5}\n'
+check file_dt_above_limit "fixed_dt.yaml|time.dt|stability limit" -- solver_ck --config "$cfgdir/fixed_dt.yaml"
+file cyl_radius.yaml $'case: cylinder_lattice\nforcing: {body_force: 1e-7}\ngeometry: {cell: 0.1, radius: 0.05}\n'
+check file_cylinder_does_not_fit "cyl_radius.yaml|geometry.radius|does not fit" -- solver_ck --config "$cfgdir/cyl_radius.yaml"
+
+# --- --set overrides -------------------------------------------------------
+check set_unknown_key "--set sph.nope|unknown key" -- solver_ck --config "$poi" --set sph.nope=1
+check set_negative_c "--set sph.sound_speed|expected a value > 0" -- solver_ck --config "$poi" --set sph.sound_speed=-1
+check set_h_negative "--set sph.h_over_dx|expected" -- solver_ck --config "$poi" --set sph.h_over_dx=-1
+check set_t_end_negative "--set time.t_end|> 0" -- solver_ck --config "$poi" --set time.t_end=-1
+check set_enum "--set sph.kernel|quintic" -- solver_ck --config "$poi" --set sph.kernel=gaussian
+check set_no_equals "--set sph.kernel|expected key=value" -- solver_ck --config "$poi" --set sph.kernel
+check set_not_a_section "--set case.foo|not a section" -- solver_ck --config "$poi" --set case.foo=1
+check set_malformed_value "--set sph.h_over_dx|cannot parse" -- solver_ck --config "$poi" --set 'sph.h_over_dx=[1,'
+check set_nu_zero "--set fluid.nu|> 0" -- solver_ck --config "$poi" --set fluid.nu=0
+check set_chunk_too_big "--set output.chunk_particles|4000" -- solver_ck --config "$poi" --set output.chunk_particles=5000
+check set_max_density_negative "--set limits.max_density_variation|> 0" -- solver_ck --config "$poi" --set limits.max_density_variation=-1
+check set_checkpoint_every_negative "--set output.checkpoint_every|>= 0" -- solver_ck --config "$poi" --set output.checkpoint_every=-1
+check set_dt_above_limit "--set time.dt|stability limit" -- solver_ck --config "$poi" --set time.dt=1
+check cylinder_does_not_fit "--set geometry.radius|does not fit" -- solver_ck --config "$cyl" --set geometry.radius=0.06
+check cylinder_spacing_not_whole "--set geometry.spacing|whole fraction" -- solver_ck --config "$cyl" --set geometry.spacing=0.003
+
+# --- solver options --------------------------------------------------------
+check no_config "--config FILE is required" -- solver
+check resume_and_config "--resume DIR takes the config from the checkpoint" -- solver --config "$poi" --resume "$tmp"
+check resume_no_checkpoint "--resume|$cfgdir/checkpoint.bin|no checkpoint" -- solver --resume "$cfgdir"
+printf 'x' > "$tmp/plainfile"
+check checkpoint_dir_under_file "--checkpoint-dir $tmp/plainfile/ck|cannot create" -- solver --config "$poi" --checkpoint-dir "$tmp/plainfile/ck"
+check checkpoint_dir_is_file "--checkpoint-dir $tmp/plainfile|not a folder" -- solver --config "$poi" --checkpoint-dir "$tmp/plainfile"
+
+# --- launch files (run.root is $out/runs: must not appear) ------------------
+launch() { "$bin/sph_launch" "$@"; }
+lf() {  # lf NAME SOLVER_EXTRA NODE_EXTRA: a launch file with one solver node
+  printf 'run:\n  root: %s/runs\n  config: %s\n%snodes:\n  - name: solver\n    exec: solver_node\n    params: %s\n    required: true\n%s' \
+    "$out" "$poi" "$2" "$poi" "$3" > "$cfgdir/$1"
+}
+lf l_unknown.yaml "" $'    colour: red\n'
+check launch_unknown_key "l_unknown.yaml|nodes[0].colour|unknown" -- launch "$cfgdir/l_unknown.yaml"
+lf l_bool.yaml "" $'    wait_ready: maybe\n'
+check launch_wrong_type "l_bool.yaml|nodes[0].wait_ready|expected true or false" -- launch "$cfgdir/l_bool.yaml"
+lf l_exec.yaml "" $'    respawn_delay: -1\n'
+check launch_out_of_range "l_exec.yaml|nodes[0].respawn_delay|expected" -- launch "$cfgdir/l_exec.yaml"
+printf 'run:\n  root: %s/runs\nnodes:\n  - name: solver\n    exec: no_such_program_xyz\n' "$out" > "$cfgdir/l_noexec.yaml"
+check launch_exec_not_found "l_noexec.yaml|nodes[0].exec|no_such_program_xyz" -- launch "$cfgdir/l_noexec.yaml"
+printf 'run:\n  root: %s/runs\nnodes:\n  - name: solver\n    exec: solver_node\n    params: /no/such/params.yaml\n' "$out" > "$cfgdir/l_params.yaml"
+check launch_params_missing "l_params.yaml|nodes[0].params|/no/such/params.yaml" -- launch "$cfgdir/l_params.yaml"
+printf 'run:\n  root: %s/runs\n  config: %s\nnodes:\n  - name: solver\n    exec: solver_node\n    params: %s\n' "$out" "$cfgdir/unknown_nested.yaml" "$cfgdir/unknown_nested.yaml" > "$cfgdir/l_badcfg.yaml"
+check launch_config_invalid "unknown_nested.yaml|sph.pressure_gradeint|unknown key" -- launch "$cfgdir/l_badcfg.yaml"
+printf 'run:\n  root: %s/runs\nnodes:\n  - name: a\n    exec: solver_node\n  - name: a\n    exec: solver_node\n' "$out" > "$cfgdir/l_dup.yaml"
+check launch_duplicate_name "l_dup.yaml|nodes[1].name|a" -- launch "$cfgdir/l_dup.yaml"
+printf 'run:\n  root: %s/runs\nnodes:\n  - name: s\n    exec: solver_node\n    args: ["${nope}"]\n' "$out" > "$cfgdir/l_var.yaml"
+check launch_unknown_variable "l_var.yaml|nodes[0].args[0]|nope" -- launch "$cfgdir/l_var.yaml"
+printf 'run:\n  root: %s/runs\nnodes: [\n' "$out" > "$cfgdir/l_malformed.yaml"
+check launch_malformed_yaml "l_malformed.yaml|line" -- launch "$cfgdir/l_malformed.yaml"
+check launch_missing_file "/no/such/launch.yaml" -- launch /no/such/launch.yaml
+check launch_directory "$cfgdir" -- launch "$cfgdir"
+lf l_ok.yaml "" ""
+check launch_set_unknown_node "--set|nobody" -- launch "$cfgdir/l_ok.yaml" --set nobody:sph.kernel=quintic
+check launch_set_bad_override "sph.nope|unknown key" -- launch "$cfgdir/l_ok.yaml" --set solver:sph.nope=1
+check launch_set_out_of_range "--set sph.h_over_dx|expected" -- launch "$cfgdir/l_ok.yaml" --set solver:sph.h_over_dx=0
+check launch_lcm_url_ttl "ttl" -- launch "$cfgdir/l_ok.yaml" --lcm-url 'udpm://239.255.76.67:7667?ttl=1'
+
+echo "bad input: $pass passed, $fail failed, $((pass + fail)) cases"
+[ $((pass + fail)) -ge 25 ] || { echo "FAIL: fewer than 25 cases"; exit 1; }
+[ $fail = 0 ]
