@@ -334,6 +334,12 @@ int MonitorNode::run() {
     }
     check_end();
     if (display_.due()) display_.show(view());
+    if (run_)  // what was heard and what could not be used, for the launcher and logs
+      runtime_.set_text("run " + std::to_string(run_->id) + ": snapshots " +
+                        std::to_string(counters_.snapshots_complete) + " complete, " +
+                        std::to_string(counters_.snapshots_incomplete) + " incomplete; messages " +
+                        std::to_string(counters_.bad_total()) + " bad, " +
+                        std::to_string(counters_.foreign_run) + " of other runs");
     runtime_.tick();
   }
   finish();

@@ -17,7 +17,11 @@ bool SnapshotAssembler::valid(const sphlcm::state_chunk_t& c) const {
   if (c.kind.size() != n || c.y.size() != n || c.u.size() != n || c.rho.size() != n ||
       c.x.size() != n || c.v.size() != n || c.p.size() != n)
     return false;
-  return std::isfinite(c.t) && c.step >= 0;
+  // NaN or Inf in a field the analysis uses makes the chunk unusable.
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  return std::isfinite(c.t) && c.step >= 0 && finite(c.y) && finite(c.u) && finite(c.rho);
 }
 
 SnapshotAssembler::Pending& SnapshotAssembler::pending_for(const sphlcm::state_chunk_t& c) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using monitor::SnapshotAssembler;
 using Result = SnapshotAssembler::Result;
 
@@ -63,5 +65,18 @@ TEST(monitor_snapshot_assembler, RejectsInconsistentChunks) {
   EXPECT_EQ(a.add(wrong_size), Result::Invalid);
   EXPECT_EQ(a.add(other_count), Result::Invalid);
   EXPECT_EQ(a.add(chunk(3, 0, 2, 11)), Result::Invalid);  // disagrees with the run's particles
+  EXPECT_EQ(a.add(chunk(3, 1)), Result::Completed);
+}
+
+TEST(monitor_snapshot_assembler, RejectsChunksWithNonFiniteFields) {
+  SnapshotAssembler a(10);
+  for (auto field : {&sphlcm::state_chunk_t::y, &sphlcm::state_chunk_t::u, &sphlcm::state_chunk_t::rho}) {
+    auto c = chunk(3, 0);
+    (c.*field)[1] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(a.add(c), Result::Invalid);
+    (c.*field)[1] = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(a.add(c), Result::Invalid);
+  }
+  EXPECT_EQ(a.add(chunk(3, 0)), Result::Stored);
   EXPECT_EQ(a.add(chunk(3, 1)), Result::Completed);
 }
