@@ -33,6 +33,20 @@ TEST(CylinderLattice, FluidOutsideBoundaryInsideToKernelDepth) {
   EXPECT_TRUE(s.box.periodic_x && s.box.periodic_y);
 }
 
+TEST(CylinderLattice, HexagonalLatticeFillsThePeriodicCell) {
+  const sph::CaseSetup s = sph::build_case(lattice_config({"geometry.lattice=hexagonal"}));
+  const auto& P = s.particles;
+  // Rows dy = L / rows with rows even, so the half shift repeats across the y period.
+  const int rows = static_cast<int>(std::lround(0.1 / s.dy));
+  EXPECT_EQ(rows % 2, 0);
+  EXPECT_NEAR(s.dy, s.dx * std::sqrt(3.0) / 2, 0.02 * s.dx);
+  // Same area per particle as the lattice implies: dx dy (m = rho0 dx dy).
+  EXPECT_NEAR(P.m[0], 1000.0 * s.dx * s.dy, 1e-15);
+  // Every site of the cell but those deeper in the cylinder than the kernel support.
+  const double inner = 0.02 - 3 * s.h;
+  EXPECT_NEAR(P.size(), (0.1 * 0.1 - M_PI * inner * inner) / (s.dx * s.dy), 40);
+}
+
 TEST(CylinderLattice, RejectsACylinderThinnerThanTheKernel) {
   EXPECT_THROW(sph::build_case(lattice_config({"geometry.radius=0.005"})), sph::ConfigError);
 }
