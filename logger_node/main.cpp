@@ -6,7 +6,7 @@
 #include <cstdio>
 
 int main(int argc, char** argv) {
-  CLI::App app{"sphlcm logger_node: records a run's LCM channels into a standard event log"};
+  CLI::App app{"sphlcm logger_node: records a run's LCM channels into a standard event log", "logger_node"};
   logger::LoggerOptions options;
   app.add_option("--channels", options.channels,
                  "LCM regex of channels to record (default: the run's channels after --remap)");
@@ -19,11 +19,7 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-when-done", options.exit_when_done,
                "stop about 1 s after the solver's heartbeat says DONE or ERROR");
   node::add_common_options(app, options.node);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), logger::kUsage);
-  }
+  if (auto code = node::parse_command_line(app, argc, argv, logger::kUsage)) return *code;
   node::install_stop_handlers();
   try {
     logger::LoggerNode logger(options);

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 int main(int argc, char** argv) {
-  CLI::App app{"sphlcm monitor_node: follows a solver run over LCM and measures its errors"};
+  CLI::App app{"sphlcm monitor_node: follows a solver run over LCM and measures its errors", "monitor_node"};
   monitor::MonitorOptions options;
   int64_t run_id = 0;
   app.add_option("--run-id", run_id, "follow this run (default: the first run info heard)");
@@ -18,11 +18,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet", options.quiet, "no live display");
   node::add_common_options(app, options.node);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), monitor::kBadUsage);
-  }
+  if (auto code = node::parse_command_line(app, argc, argv, monitor::kBadUsage)) return *code;
   if (app.count("--run-id")) options.run_id = run_id;
   node::install_stop_handlers();
   try {

@@ -1,9 +1,12 @@
 #include "node/runtime.hpp"
 
 #include "node/lcm_url.hpp"
+#include "node/params.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -13,6 +16,27 @@ void add_common_options(CLI::App& app, NodeOptions& o) {
   app.add_option("--lcm-url", o.lcm_url,
                  "LCM URL (default: $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)");
   app.add_option("--remap", o.remaps, "rename a channel, FROM=TO (repeatable)");
+}
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, int usage_code) {
+  app.add_option("--params", "YAML file of this node's options, key: value (expanded first)");
+  app.add_option("--set", "override one option, key=value (repeatable)");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_items_expected_max() == 1) opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  try {
+    auto args = expand_params(argc, argv, [&](const std::string& name) {
+      return app.get_option_no_throw("--" + name) != nullptr;
+    });
+    std::reverse(args.begin(), args.end());  // CLI11 takes the vector back to front
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return e.get_exit_code() == 0 ? code : usage_code;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "%s: %s\n", app.get_name().c_str(), e.what());
+    return usage_code;
+  }
+  return std::nullopt;
 }
 
 int64_t now_utime() {

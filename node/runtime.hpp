@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct NodeOptions {
 
 // Adds --lcm-url and --remap to a node's command line.
 void add_common_options(CLI::App& app, NodeOptions& options);
+
+// Parses a node's command line after expanding `--params FILE` and
+// `--set KEY=VALUE` into options (node/params.hpp); a later value of a
+// single-valued option wins. Returns nullopt to go on, else the exit code
+// (0 for --help, `usage_code` for an error, which it has printed).
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, int usage_code);
 
 // Microseconds since the Unix epoch.
 int64_t now_utime();

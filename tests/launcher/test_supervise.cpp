@@ -158,7 +158,8 @@ TEST(launch_supervise, IgnoredSigintEscalatesToSigterm) {
   const auto t0 = Clock::now();
   const Outcome r = run_nodes(dir,
                               "  - {name: stubborn, exec: /usr/bin/env, args: [--ignore-signal=INT, sleep, 30]}\n"
-                              "  - {name: main, exec: /bin/true, required: true, stop_grace: 0}\n");
+                              // main lives 0.5 s so env has set SIG_IGN before the SIGINT comes
+                              "  - {name: main, exec: /bin/sleep, args: ['0.5'], required: true, stop_grace: 0}\n");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("stopping stubborn with SIGTERM"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("stubborn  killed by SIGTERM"), std::string::npos) << r.output;

@@ -1,11 +1,13 @@
 // Node runtime: URL resolution keeps traffic on the host, channel remaps,
 // and heartbeats over memq://.
 #include "node/lcm_url.hpp"
+#include "node/params.hpp"
 #include "node/runtime.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 namespace {
 
@@ -68,3 +70,31 @@ TEST(NodeRuntime, PublishesHeartbeatsOnTheRemappedChannel) {
 }
 
 }  // namespace
+
+TEST(Params, FileKeysBecomeOptionsAndTheCommandLineWins) {
+  const std::string file = testing::TempDir() + "/node_params.yaml";
+  std::ofstream(file) << "timeout: 5\nremap: [SPH_STATE=A_STATE, SPH_DIAGNOSTICS=A_DIAG]\n";
+  const char* argv[] = {"node", "--quiet", "--params", file.c_str(), "--set", "timeout=7"};
+  auto known = [](const std::string& k) { return k == "timeout" || k == "remap" || k == "quiet"; };
+  const auto args = node::expand_params(6, argv, known);
+  EXPECT_EQ(args, (std::vector<std::string>{"--timeout=5", "--remap=SPH_STATE=A_STATE",
+                                            "--remap=SPH_DIAGNOSTICS=A_DIAG", "--quiet", "--timeout=7"}));
+}
+
+TEST(Params, UnknownKeysAndMissingFilesAreNamed) {
+  auto known = [](const std::string& k) { return k == "timeout"; };
+  const std::string file = testing::TempDir() + "/node_params_bad.yaml";
+  std::ofstream(file) << "timout: 5\n";
+  auto message = [&](std::vector<const char*> argv) {
+    try {
+      node::expand_params(static_cast<int>(argv.size()), argv.data(), known);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({"node", "--params", file.c_str()}).find(file + ": unknown key 'timout'"), std::string::npos);
+  EXPECT_NE(message({"node", "--set", "nope=1"}).find("--set nope: unknown key 'nope'"), std::string::npos);
+  EXPECT_NE(message({"node", "--params", "/no/such.yaml"}).find("/no/such.yaml: cannot open"), std::string::npos);
+  EXPECT_NE(message({"node", "--set", "timeout"}).find("expected key=value"), std::string::npos);
+}
