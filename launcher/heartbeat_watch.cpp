@@ -1,5 +1,7 @@
 #include "launcher/heartbeat_watch.hpp"
 
+#include "node/lcm_url.hpp"
+
 #include "launcher/launch_error.hpp"
 
 #include <sphlcm/heartbeat_t.hpp>
@@ -24,7 +26,7 @@ std::string url_option(const std::string& url, const std::string& key) {
 }  // namespace
 
 void check_local_url(const std::string& url) {
-  if (url.rfind("udpm://", 0) == 0) {
+  if (node::is_udpm(url)) {
     const std::string group = url.substr(7, url.find_first_of(":/?", 7) - 7);
     const int first = std::atoi(group.c_str());
     if (first < 224 || first > 239)

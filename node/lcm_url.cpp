@@ -22,7 +22,7 @@ std::string resolve_lcm_url(const std::string& cli_url) {
     const char* env = std::getenv("LCM_DEFAULT_URL");
     url = (env && *env) ? env : kDefaultLcmUrl;
   }
-  if (url.rfind("udpm://", 0) == 0) {
+  if (is_udpm(url)) {
     if (!has_option(url, "ttl")) add_option(url, "ttl=0");
     if (!has_option(url, "recv_buf_size")) add_option(url, "recv_buf_size=" + std::to_string(kRecvBufSize));
   }

@@ -10,6 +10,9 @@ inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 // Receive buffer we ask for; the kernel caps it at net.core.rmem_max.
 inline constexpr int kRecvBufSize = 8 * 1024 * 1024;
 
+// True for LCM's UDP multicast provider, the one whose ttl matters.
+inline bool is_udpm(const std::string& url) { return url.rfind("udpm:", 0) == 0; }
+
 // The URL from `--lcm-url` if given, else $LCM_DEFAULT_URL, else LCM's
 // default. A udpm URL gets ttl=0 and recv_buf_size added unless it sets them.
 std::string resolve_lcm_url(const std::string& cli_url);

@@ -6,6 +6,15 @@ if [ "$(id -u)" != 0 ]; then echo "skipped: needs root for a private network nam
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export PYTHONPATH=$here
 field() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])' "$1" "$2"; }
+# A Poiseuille launch that runs far longer than any test waits, in the
+# background under --isolate; sets $run and $launch.
+start_long_launch() {
+  run=$tmp/run
+  "$bin/sph_launch" "$src/launch/poiseuille.yaml" --isolate --run-dir "$run" \
+    --set solver:geometry.particles_across=12 --set solver:time.t_end=100 \
+    --set solver:output.state_every=10 > "$tmp/launch.out" 2>&1 &
+  launch=$!
+}
 now_us() { echo $(( $(date +%s%N) / 1000 )); }
 # pid_of RUN_DIR NODE: the pid the launcher logged for NODE (waits up to 20 s).
 pid_of() {

@@ -3,11 +3,7 @@
 # published up to a second before the kill, readable by the monitor's replay
 # and by stock lcm-logplayer; the solver and monitor go on undisturbed.
 source "$(dirname "$0")/common.sh"
-run=$tmp/run
-"$bin/sph_launch" "$src/launch/poiseuille.yaml" --isolate --run-dir "$run" \
-  --set solver:geometry.particles_across=12 --set solver:time.t_end=100 \
-  --set solver:output.state_every=10 > "$tmp/launch.out" 2>&1 &
-launch=$!
+start_long_launch
 logger=$(pid_of "$run" logger)
 wait_for_state "$run" 3      # the run is under way
 sleep 3

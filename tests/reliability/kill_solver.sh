@@ -3,11 +3,7 @@
 # stops the others cleanly; the monitor says "incomplete", the manifest
 # "ended_early", and the log holds what was published.
 source "$(dirname "$0")/common.sh"
-run=$tmp/run
-"$bin/sph_launch" "$src/launch/poiseuille.yaml" --isolate --run-dir "$run" \
-  --set solver:geometry.particles_across=12 --set solver:time.t_end=100 \
-  --set solver:output.state_every=10 > "$tmp/launch.out" 2>&1 &
-launch=$!
+start_long_launch
 solver=$(pid_of "$run" solver)
 wait_for_state "$run" 3
 sleep 1
