@@ -1,8 +1,7 @@
 #include "launcher/heartbeat_watch.hpp"
 
-#include "node/lcm_url.hpp"
-
 #include "launcher/launch_error.hpp"
+#include "node/lcm_url.hpp"
 
 #include <sphlcm/heartbeat_t.hpp>
 
