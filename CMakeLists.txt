@@ -12,6 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra)
+# sqrt and rounding without errno, so the pair loops vectorise (no other
+# change to IEEE semantics).
+add_compile_options(-fno-math-errno)
+# The pair loops are written for the vector units of the machine that builds
+# them (AVX2 / AVX-512 here); turn off to build binaries for another machine.
+option(SPHLCM_NATIVE "compile for the building machine's instruction set (-march=native)" ON)
+if(SPHLCM_NATIVE)
+  # 256-bit vectors measured faster than 512-bit ones on this AMD EPYC (AVX-512
+  # runs as two halves); masked vector epilogues for the short neighbour rows.
+  add_compile_options(-march=native -mprefer-vector-width=256 --param=vect-partial-vector-usage=2)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

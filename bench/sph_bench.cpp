@@ -47,20 +47,22 @@ std::vector<double> parse_list(const char* text) {
 }
 
 // A config of about `n` particles for the case.
-sph::Config sized_config(const std::string& name, double n) {
+sph::Config sized_config(const std::string& name, double n, std::vector<std::string> overrides) {
   const std::string path = std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml";
   if (name == "poiseuille") {
     // Rows across x particles along, walls included: about (across + 10) x along.
     const int across = std::max(10, static_cast<int>(std::sqrt(n)));
     const int along = std::max(16, static_cast<int>(n / (across + 10)));
-    return sph::Config::load(path, {"geometry.particles_across=" + std::to_string(across),
-                                    "geometry.particles_along=" + std::to_string(along)});
+    overrides.push_back("geometry.particles_across=" + std::to_string(across));
+    overrides.push_back("geometry.particles_along=" + std::to_string(along));
+    return sph::Config::load(path, overrides);
   }
   // Lattice: spacing L / side with side^2 ~ n sites (fluid + boundary).
   const int side = std::max(30, static_cast<int>(std::lround(std::sqrt(n))));
   char spacing[64];
   std::snprintf(spacing, sizeof spacing, "geometry.spacing=%.17g", 0.1 / side);
-  return sph::Config::load(path, {spacing});
+  overrides.push_back(spacing);
+  return sph::Config::load(path, overrides);
 }
 
 struct Row {
@@ -69,9 +71,10 @@ struct Row {
   double updates_per_s, pairs_per_s, ns_per_update, bytes_per_particle, neighbor_share, publish_share;
 };
 
-Row measure(const std::string& name, double n, int threads, double budget_s) {
+Row measure(const std::string& name, double n, int threads, double budget_s,
+            const std::vector<std::string>& overrides) {
   omp_set_num_threads(threads);
-  sph::Config config = sized_config(name, n);
+  sph::Config config = sized_config(name, n, overrides);
   config.output.progress_period = 1e9;
   const long rss0 = resident_bytes();
   sph::Simulation sim(config);
@@ -136,11 +139,13 @@ int main(int argc, char** argv) {
   std::vector<double> threads{1, static_cast<double>(omp_get_num_procs())};
   double budget = 3.0;
   std::vector<std::string> cases{"poiseuille", "cylinder_lattice_re003"};
+  std::vector<std::string> overrides;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
+    else if (!std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME]\n");
       return 2;
@@ -152,7 +157,7 @@ int main(int argc, char** argv) {
   for (const auto& name : cases)
     for (double n : sizes)
       for (double t : threads) {
-        const Row r = measure(name, n, static_cast<int>(t), budget);
+        const Row r = measure(name, n, static_cast<int>(t), budget, overrides);
         std::printf("| %s | %d | %d | %d | %.3g | %.3g | %.0f | %.0f | %.1f %% | %.2f %% |\n",
                     r.case_name.c_str(), r.particles, r.threads, r.steps, r.updates_per_s, r.pairs_per_s,
                     r.ns_per_update, r.bytes_per_particle, 100 * r.neighbor_share, 100 * r.publish_share);

@@ -31,4 +31,22 @@ struct Box {
   }
 };
 
+// The minimum image without branches, for vectorised pair loops:
+// d - L nearbyint(d / L) along periodic axes, d unchanged along others (L = 0).
+// Agrees with Box::min_image for |d| < L.
+struct PeriodicImage {
+  double lx = 0, inv_lx = 0, ly = 0, inv_ly = 0;
+  PeriodicImage() = default;
+  explicit PeriodicImage(const Box& box)
+      : lx(box.periodic_x ? box.lx() : 0.0), inv_lx(box.periodic_x ? 1.0 / box.lx() : 0.0),
+        ly(box.periodic_y ? box.ly() : 0.0), inv_ly(box.periodic_y ? 1.0 / box.ly() : 0.0) {}
+  // T: double or simd::Vec.
+  template <class T>
+  void apply(T& dx, T& dy) const {
+    using std::nearbyint;
+    dx -= lx * nearbyint(dx * inv_lx);
+    dy -= ly * nearbyint(dy * inv_ly);
+  }
+};
+
 }  // namespace sph

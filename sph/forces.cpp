@@ -10,22 +10,36 @@ namespace sph {
 
 namespace {
 
+using simd::gather;
+using simd::kLanes;
+using simd::reduce;
+using simd::Vec;
+using simd::zero_past;
+
+// Sums of one fluid particle's pair terms over a part of its row.
+struct PairSums {
+  double ax = 0, ay = 0;  // acceleration [m/s^2]
+  double drho = 0;        // continuity density rate [kg/m^3/s]
+  double bx = 0, by = 0;  // sum_b (m_b/rho_b) grad_a W_ab, for the residual [1/m]
+};
+
 template <class Kernel, class PressureGradient, class Wall>
 class PairLoop final : public ForceEvaluator {
  public:
   PairLoop(const ForceParams& params, const Box& box, std::vector<Solid> solids)
-      : k_(params.h), prm_(params), box_(box), solids_(std::move(solids)),
+      : k_(params.h), prm_(params), box_(box), image_(box), solids_(std::move(solids)),
         eps_h2_(params.viscosity_eta * params.h * params.h) {}
 
   double support() const override { return k_.support; }
   double kernel(double r) const override { return k_.w(r); }
 
-  void evaluate(Particles& P, NeighborGrid& grid) const override {
-    grid.update(P.x, P.y);
+  void evaluate(Particles& P, NeighborGrid& grid) override {
+    grid.update(P.x, P.y, P.fluid);
     if (prm_.density == DensityMethod::Summation) sum_density(P, grid);
     const int nf = P.fluid;
     for (int a = 0; a < nf; ++a) P.p[a] = prm_.eos.pressure(P.rho[a]);
     update_boundary(P, grid);
+    particle_terms(P);
     accelerate(P, grid);
   }
 
@@ -33,13 +47,23 @@ class PairLoop final : public ForceEvaluator {
   // rho_a = sum_b m_b W_ab over fluid and boundary neighbours, self included.
   void sum_density(Particles& P, const NeighborGrid& grid) const {
     const double w0 = k_.w(0.0);
+    const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
-      double rho = P.m[a] * w0;
-      grid.for_each_neighbor(a, P.x, P.y, [&](int b, double, double, double r2) {
-        rho += P.m[b] * k_.w(std::sqrt(r2));
-      });
-      P.rho[a] = rho;
+      const NeighborGrid::Row row = grid.row(a);
+      const int* nb = row.begin;
+      const int count = static_cast<int>(row.end - row.begin);
+      const double xa = x[a], ya = y[a];
+      Vec rho = 0.0;
+      for (int k = 0; k < count; k += kLanes) {
+        const int* idx = nb + k;
+        Vec dx = xa - gather(x, idx), dy = ya - gather(y, idx);
+        image_.apply(dx, dy);
+        Vec term = gather(m, idx) * k_.w(sqrt(dx * dx + dy * dy));
+        zero_past(term, count - k);
+        rho += term;
+      }
+      P.rho[a] = m[a] * w0 + reduce(rho);
     }
   }
 
@@ -48,27 +72,38 @@ class PairLoop final : public ForceEvaluator {
     if constexpr (std::is_same_v<Wall, MorrisWall>) {
       for (int w = nf; w < n; ++w) P.p[w] = prm_.eos.pressure(P.rho[w]);
     } else {
+      const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
+      const double *p = P.p.data(), *rho = P.rho.data();
 #pragma omp parallel for schedule(static)
       for (int w = nf; w < n; ++w) {
-        double sw = 0, su = 0, sv = 0, sp = 0, srx = 0, sry = 0;
-        grid.for_each_neighbor(w, P.x, P.y, [&](int f, double dx, double dy, double r2) {
-          if (f >= nf) return;
-          const double wf = k_.w(std::sqrt(r2));
+        const NeighborGrid::Row row = grid.row(w);  // fluid neighbours only
+        const int* nb = row.begin;
+        const int count = static_cast<int>(row.end - row.begin);
+        const double xw = x[w], yw = y[w];
+        Vec sw = 0.0, su = 0.0, sv = 0.0, sp = 0.0, srx = 0.0, sry = 0.0;
+        for (int k = 0; k < count; k += kLanes) {
+          const int* idx = nb + k;
+          Vec dx = xw - gather(x, idx), dy = yw - gather(y, idx);  // r_w - r_f
+          image_.apply(dx, dy);
+          Vec wf = k_.w(sqrt(dx * dx + dy * dy));
+          zero_past(wf, count - k);
+          const Vec rho_wf = gather(rho, idx) * wf;
           sw += wf;
-          su += P.u[f] * wf;
-          sv += P.v[f] * wf;
-          sp += P.p[f] * wf;
-          srx += P.rho[f] * dx * wf;  // (dx, dy) = r_w - r_f
-          sry += P.rho[f] * dy * wf;
-        });
+          su += gather(u, idx) * wf;
+          sv += gather(v, idx) * wf;
+          sp += gather(p, idx) * wf;
+          srx += rho_wf * dx;
+          sry += rho_wf * dy;
+        }
         const Solid& s = solids_[P.solid[w - nf]];
-        if (sw > 0) {
+        const double w_sum = reduce(sw);
+        if (w_sum > 0) {
           // Solids move at constant velocity here, so a_wall = 0.
-          const double p = (sp + prm_.gx * srx + prm_.gy * sry) / sw;
-          P.p[w] = p;
-          P.rho[w] = prm_.eos.density(p);
-          P.wall_u[w - nf] = 2.0 * s.vx - su / sw;
-          P.wall_v[w - nf] = 2.0 * s.vy - sv / sw;
+          const double pw = (reduce(sp) + prm_.gx * reduce(srx) + prm_.gy * reduce(sry)) / w_sum;
+          P.p[w] = pw;
+          P.rho[w] = prm_.eos.density(pw);
+          P.wall_u[w - nf] = 2.0 * s.vx - reduce(su) / w_sum;
+          P.wall_v[w - nf] = 2.0 * s.vy - reduce(sv) / w_sum;
         } else {
           P.rho[w] = prm_.rho0;
           P.p[w] = prm_.eos.pressure(prm_.rho0);
@@ -79,62 +114,124 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
-  // Velocity difference the viscous term uses for fluid a and boundary b.
-  void wall_velocity_difference(const Particles& P, int a, int b, double dx, double dy,
-                                double& du, double& dv) const {
-    const int w = b - P.fluid;
-    const Solid& s = solids_[P.solid[w]];
-    if constexpr (std::is_same_v<Wall, MorrisWall>) {
-      double da, db;
-      s.morris_distances(box_, P.x[a], P.y[a], dx, dy, da, db);
-      da = std::max(da, 1e-3 * prm_.h);  // a particle on the wall: beta -> cap
-      const double beta = std::min(prm_.beta_max, 1.0 + std::max(db, 0.0) / da);
-      du = beta * (P.u[a] - s.vx);
-      dv = beta * (P.v[a] - s.vy);
+  // Per-particle values the pair loop reads: 1/rho, the formulation's
+  // pressure term, and the velocity each particle shows in the viscous term
+  // (its own for fluid, the Adami ghost velocity for boundary particles).
+  void particle_terms(const Particles& P) {
+    const int n = P.size(), nf = P.fluid;
+    inv_rho_.resize(n);
+    q_.resize(n);
+    seen_u_.resize(n);
+    seen_v_.resize(n);
+    inv_rho_ = P.rho.inverse();
+    for (int i = 0; i < n; ++i) q_[i] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
+    seen_u_.head(nf) = P.u.head(nf);
+    seen_v_.head(nf) = P.v.head(nf);
+    if constexpr (std::is_same_v<Wall, AdamiWall>) {
+      seen_u_.tail(n - nf) = P.wall_u;
+      seen_v_.tail(n - nf) = P.wall_v;
     } else {
-      (void)dx;
-      (void)dy;
-      du = P.u[a] - P.wall_u[w];
-      dv = P.v[a] - P.wall_v[w];
+      seen_u_.tail(n - nf) = P.u.tail(n - nf);  // unused: Morris's beta replaces them
+      seen_v_.tail(n - nf) = P.v.tail(n - nf);
     }
+  }
+
+  // Sums the pair terms of fluid particle a over neighbours nb[0..count).
+  // rel(idx, valid, dx, dy, du, dv) gives, for the block of neighbours idx[0..
+  // kLanes) of which the first `valid` belong to the row, the velocity
+  // difference the viscous term uses; the continuity term always takes
+  // v_a - v_b.
+  template <class RelativeVelocity>
+  PairSums sum_pairs(const Particles& P, int a, const int* nb, int count, RelativeVelocity&& rel) const {
+    const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
+    const double *m = P.m.data(), *inv_rho = inv_rho_.data(), *q = q_.data();
+    const double xa = x[a], ya = y[a], ua = u[a], va = v[a], ia = inv_rho[a], qa = q[a];
+    const double nu = prm_.nu, eps_h2 = eps_h2_;  // eta h^2
+    // Keeps 1/r finite for the overrun entries, which may be a itself.
+    const double r2_floor = 1e-12 * prm_.h * prm_.h;
+    Vec ax = 0.0, ay = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
+    for (int k = 0; k < count; k += kLanes) {
+      const int* idx = nb + k;
+      Vec dx = xa - gather(x, idx), dy = ya - gather(y, idx);
+      image_.apply(dx, dy);
+      const Vec r2 = max(dx * dx + dy * dy, Vec(r2_floor)), r = sqrt(r2);
+      // One division gives both 1/r and 1/(r^2 + eta h^2).
+      const Vec inv = 1.0 / (r * (r2 + eps_h2));
+      Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
+      Vec mb = gather(m, idx);
+      zero_past(f, count - k);  // entries past the row add exact zeros
+      zero_past(mb, count - k);
+      const Vec gx = f * dx, gy = f * dy;
+      const Vec ib = gather(inv_rho, idx);
+      const Vec s = PressureGradient::coefficient(qa, ia, gather(q, idx), ib, mb);
+      const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, f * r2, inv * r);
+      Vec du, dv;
+      rel(idx, count - k, dx, dy, du, dv);
+      ax += -s * gx + visc * du;
+      ay += -s * gy + visc * dv;
+      drho += mb * ((ua - gather(u, idx)) * gx + (va - gather(v, idx)) * gy);
+      const Vec vb = mb * ib;
+      bx += vb * gx;
+      by += vb * gy;
+    }
+    return {reduce(ax), reduce(ay), reduce(drho), reduce(bx), reduce(by)};
+  }
+
+  // Morris's artificial wall velocity difference v_aB = beta (v_a - v_wall),
+  // beta = min(beta_max, 1 + d_B / d_a), for fluid a and boundary b.
+  void morris_wall_velocity(const Particles& P, int a, int b, double dx, double dy, double& du,
+                            double& dv) const {
+    const Solid& s = solids_[P.solid[b - P.fluid]];
+    double da, db;
+    s.morris_distances(box_, P.x[a], P.y[a], dx, dy, da, db);
+    da = std::max(da, 1e-3 * prm_.h);  // a particle on the wall: beta -> cap
+    const double beta = std::min(prm_.beta_max, 1.0 + std::max(db, 0.0) / da);
+    du = beta * (P.u[a] - s.vx);
+    dv = beta * (P.v[a] - s.vy);
   }
 
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int nf = P.fluid;
     const bool continuity = prm_.density == DensityMethod::Continuity;
+    const double *u = P.u.data(), *v = P.v.data(), *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
-      const double rhoa = P.rho[a], pa = P.p[a], ua = P.u[a], va = P.v[a];
-      double ax = 0, ay = 0, drho = 0, bx = 0, by = 0, wx = 0, wy = 0;
-      grid.for_each_neighbor(a, P.x, P.y, [&](int b, double dx, double dy, double r2) {
-        const double r = std::sqrt(r2);
-        const double dw = k_.dw(r);
-        const double gx = dx / r * dw, gy = dy / r * dw;  // grad_a W_ab
-        const double mb = P.m[b], rhob = P.rho[b];
-        const double s = PressureGradient::coefficient(pa, rhoa, P.p[b], rhob, mb);
-        const double visc = morris_viscous_coefficient(mb, rhoa, rhob, prm_.nu, r2, dw, eps_h2_);
-        if (b < nf) {
-          ax += -s * gx + visc * (ua - P.u[b]);
-          ay += -s * gy + visc * (va - P.v[b]);
-        } else {
-          double du, dv;
-          wall_velocity_difference(P, a, b, dx, dy, du, dv);
-          const double fx = -s * gx + visc * du, fy = -s * gy + visc * dv;
-          ax += fx;
-          ay += fy;
-          wx += fx;  // kept apart for the drag on the solid
-          wy += fy;
-        }
-        if (continuity) drho += mb * ((ua - P.u[b]) * gx + (va - P.v[b]) * gy);
-        bx += mb / rhob * gx;
-        by += mb / rhob * gy;
-      });
-      P.ax[a] = ax + prm_.gx;
-      P.ay[a] = ay + prm_.gy;
-      P.drho[a] = drho;
+      const NeighborGrid::Row row = grid.row(a);
+      const double ua = u[a], va = v[a];
+      const PairSums fluid = sum_pairs(
+          P, a, row.begin, static_cast<int>(row.fluid_end - row.begin),
+          [&](const int* idx, int, const Vec&, const Vec&, Vec& du, Vec& dv) {
+            du = ua - gather(u, idx);
+            dv = va - gather(v, idx);
+          });
+      const int walls = static_cast<int>(row.end - row.fluid_end);
+      PairSums wall;
+      if constexpr (std::is_same_v<Wall, MorrisWall>) {
+        wall = sum_pairs(P, a, row.fluid_end, walls,
+                         [&](const int* idx, int valid, const Vec& dx, const Vec& dy, Vec& du, Vec& dv) {
+                           // v_aB = beta (v_a - v_wall), lane by lane: beta comes
+                           // from the distances to the solid's tangent plane.
+                           for (int i = 0; i < kLanes; ++i) {
+                             double dui = 0, dvi = 0;
+                             if (i < valid) morris_wall_velocity(P, a, idx[i], dx[i], dy[i], dui, dvi);
+                             du[i] = dui;
+                             dv[i] = dvi;
+                           }
+                         });
+      } else {
+        wall = sum_pairs(P, a, row.fluid_end, walls,
+                         [&](const int* idx, int, const Vec&, const Vec&, Vec& du, Vec& dv) {
+                           du = ua - gather(seen_u, idx);
+                           dv = va - gather(seen_v, idx);
+                         });
+      }
+      P.ax[a] = fluid.ax + wall.ax + prm_.gx;
+      P.ay[a] = fluid.ay + wall.ay + prm_.gy;
+      P.drho[a] = continuity ? fluid.drho + wall.drho : 0.0;
+      const double bx = fluid.bx + wall.bx, by = fluid.by + wall.by;
       P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
-      P.wall_ax[a] = wx;
-      P.wall_ay[a] = wy;
+      P.wall_ax[a] = wall.ax;  // kept apart for the drag on the solid
+      P.wall_ay[a] = wall.ay;
     }
     const int n = P.size();
     for (int b = nf; b < n; ++b) {
@@ -145,8 +242,10 @@ class PairLoop final : public ForceEvaluator {
   Kernel k_;
   ForceParams prm_;
   Box box_;
+  PeriodicImage image_;
   std::vector<Solid> solids_;
   double eps_h2_;
+  Eigen::ArrayXd inv_rho_, q_, seen_u_, seen_v_;  // per-particle scratch, sized once
 };
 
 // Turns run-time choices into types, one level at a time.

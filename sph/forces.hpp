@@ -3,7 +3,8 @@
 // residual. The kernel, pressure-gradient formulation and wall treatment are
 // template parameters fixed once at setup (make_force_evaluator), so the pair
 // loop has no branch on any option. Each particle gathers from its neighbours
-// and writes only its own slots: OpenMP over particles, no atomics.
+// and writes only its own slots: OpenMP over particles, no atomics, and an
+// `omp simd` reduction over each row (fluid part, then boundary part).
 #pragma once
 
 #include "sph/boundary.hpp"
@@ -35,7 +36,7 @@ class ForceEvaluator {
   virtual ~ForceEvaluator() = default;
   // Fills p, ax, ay, drho, residual (and rho for summation density, boundary
   // values for the wall treatment) from positions, velocities and densities.
-  virtual void evaluate(Particles& particles, NeighborGrid& grid) const = 0;
+  virtual void evaluate(Particles& particles, NeighborGrid& grid) = 0;
   // Kernel support radius [m].
   virtual double support() const = 0;
   // Kernel value at r, for diagnostics and tests.

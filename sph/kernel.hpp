@@ -1,6 +1,9 @@
 // Smoothing kernels in 2D. Each is a small value type with w(r) and dw(r) =
 // dW/dr, inlined into the pair loop, which is templated on the kernel type.
+// w and dw take a double or a simd::Vec of distances (branch-free either way).
 #pragma once
+
+#include "sph/simd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,24 +19,37 @@ struct QuinticSpline {
   explicit QuinticSpline(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (478.0 * M_PI * h_ * h_)), support(3.0 * h_) {}
 
+  double w(double r) const { return w_of(r); }
+  double dw(double r) const { return dw_of(r); }
+  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_of(r); }
+  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_of(r); }
+
+ private:
   // Branch-free: each piece is max(0, k - s)^5, so the pair loop has no
   // unpredictable branch on r.
-  double w(double r) const {
-    const double s = r * inv_h;
-    const double a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
+  template <class T>
+  SPH_INLINE T w_of(T r) const {
+    const T s = r * inv_h;
+    const T a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
     return sigma * (p5(a) - 6.0 * p5(b) + 15.0 * p5(c));
   }
 
-  double dw(double r) const {
-    const double s = r * inv_h;
-    const double a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
+  template <class T>
+  SPH_INLINE T dw_of(T r) const {
+    const T s = r * inv_h;
+    const T a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
     return -5.0 * sigma * inv_h * (p4(a) - 6.0 * p4(b) + 15.0 * p4(c));
   }
 
- private:
-  static double pos(double x) { return x > 0.0 ? x : 0.0; }
-  static double p4(double x) { const double x2 = x * x; return x2 * x2; }
-  static double p5(double x) { return p4(x) * x; }
+  template <class T>
+  SPH_INLINE static T pos(T x) {
+    using std::max;  // stdx::max for vectors, by argument-dependent lookup
+    return max(x, T(0.0));
+  }
+  template <class T>
+  SPH_INLINE static T p4(T x) { const T x2 = x * x; return x2 * x2; }
+  template <class T>
+  SPH_INLINE static T p5(T x) { return p4(x) * x; }
 };
 
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012 scaling), support 2h,
@@ -46,15 +62,25 @@ struct WendlandC2 {
   explicit WendlandC2(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)), support(2.0 * h_) {}
 
-  double w(double r) const {
-    const double q = r * inv_h;
-    const double t = std::max(0.0, 1.0 - 0.5 * q), t2 = t * t;
+  double w(double r) const { return w_of(r); }
+  double dw(double r) const { return dw_of(r); }
+  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_of(r); }
+  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_of(r); }
+
+ private:
+  template <class T>
+  SPH_INLINE T w_of(T r) const {
+    using std::max;
+    const T q = r * inv_h;
+    const T t = max(T(0.0), 1.0 - 0.5 * q), t2 = t * t;
     return sigma * t2 * t2 * (2.0 * q + 1.0);
   }
 
-  double dw(double r) const {
-    const double q = r * inv_h;
-    const double t = std::max(0.0, 1.0 - 0.5 * q);
+  template <class T>
+  SPH_INLINE T dw_of(T r) const {
+    using std::max;
+    const T q = r * inv_h;
+    const T t = max(T(0.0), 1.0 - 0.5 * q);
     return -5.0 * sigma * inv_h * q * t * t * t;
   }
 };

@@ -57,9 +57,9 @@ int NeighborGrid::cell_index(double x, double y) const {
   return cy * nx_ + cx;
 }
 
-template <class F>
-void NeighborGrid::for_each_candidate(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-                                      F&& f) const {
+void NeighborGrid::append_candidates(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                                     int fluid, std::vector<int>& fluid_out,
+                                     std::vector<int>& boundary_out) const {
   const double xa = x[a], ya = y[a];
   const int* cells = &stencil_[9 * static_cast<size_t>(cell_of_[a])];
   for (int k = 0; k < 9; ++k) {
@@ -70,23 +70,32 @@ void NeighborGrid::for_each_candidate(int a, const Eigen::ArrayXd& x, const Eige
       if (b == a) continue;
       double dx = xa - x[b], dy = ya - y[b];
       box_.min_image(dx, dy);
-      if (dx * dx + dy * dy < support2_) f(b);
+      if (dx * dx + dy * dy < support2_) (b < fluid ? fluid_out : boundary_out).push_back(b);
     }
   }
 }
 
-void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
-  if (x.size() != x_built_.size() || skin_ <= 0.0) return build(x, y);
+size_t NeighborGrid::bytes() const {
+  return list_.capacity() * sizeof(int) + (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
+         (cell_of_.capacity() + order_.capacity() + start_.capacity() + fill_.capacity() +
+          stencil_.capacity()) * sizeof(int) +
+         (x_built_.size() + y_built_.size()) * sizeof(double);
+}
+
+void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
+  if (x.size() != x_built_.size() || skin_ <= 0.0 || fluid != fluid_built_) return build(x, y, fluid);
   const double limit2 = 0.25 * skin_ * skin_;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     double dx = x[i] - x_built_[i], dy = y[i] - y_built_[i];
     box_.min_image(dx, dy);
-    if (dx * dx + dy * dy > limit2) return build(x, y);
+    if (dx * dx + dy * dy > limit2) return build(x, y, fluid);
   }
 }
 
-void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
+void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
+  fluid_built_ = fluid;
+  if (fluid < 0 || fluid > n) fluid = n;
   x_built_ = x;
   y_built_ = y;
   ++builds_;
@@ -104,6 +113,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
   // Neighbour lists: each thread lists a contiguous block of particles into
   // its own buffer, then the blocks are copied into place in thread order.
   list_start_.resize(static_cast<size_t>(n) + 1);
+  list_split_.resize(static_cast<size_t>(n));
   list_start_[0] = 0;
 #pragma omp parallel
   {
@@ -114,25 +124,36 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
 #endif
 #pragma omp single
     thread_lists_.resize(threads);
-    std::vector<int>& mine = thread_lists_[t];
+    ThreadScratch& scratch = thread_lists_[t];
+    std::vector<int>& mine = scratch.list;
+    std::vector<int>& boundary_part = scratch.boundary;
+    std::vector<int>& dropped = scratch.dropped;
     mine.clear();
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     for (int a = lo; a < hi; ++a) {
-      for_each_candidate(a, x, y, [&](int b) { mine.push_back(b); });
-      list_start_[a + 1] = mine.size();  // block-local for now
+      boundary_part.clear();
+      dropped.clear();
+      append_candidates(a, x, y, fluid, mine, a < fluid ? boundary_part : dropped);
+      list_split_[a] = mine.size();  // block-local for now
+      mine.insert(mine.end(), boundary_part.begin(), boundary_part.end());
+      list_start_[a + 1] = mine.size();
     }
 #pragma omp barrier
 #pragma omp single
     {
       size_t total = 0;
-      for (auto& l : thread_lists_) total += l.size();
-      list_.resize(total);
+      for (auto& l : thread_lists_) total += l.list.size();
+      list_.resize(total + kOverrun);
+      std::fill(list_.end() - kOverrun, list_.end(), 0);
     }
     size_t base = 0;
-    for (int k = 0; k < t; ++k) base += thread_lists_[k].size();
+    for (int k = 0; k < t; ++k) base += thread_lists_[k].list.size();
     std::copy(mine.begin(), mine.end(), list_.begin() + static_cast<long>(base));
-    for (int a = lo; a < hi; ++a) list_start_[a + 1] += base;
+    for (int a = lo; a < hi; ++a) {
+      list_start_[a + 1] += base;
+      list_split_[a] += base;
+    }
   }
 }
 

@@ -7,6 +7,11 @@
 // (Verlet lists) and update() rebuilds them only once some particle has moved
 // more than skin/2: pairs listed beyond the support add exact zeros, since
 // the kernels vanish there. No allocation once sizes settle.
+//
+// Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
+// lists its fluid neighbours first, then its boundary neighbours, so the pair
+// loops run over each part without a per-pair test; a boundary particle's row
+// holds only fluid neighbours, the only ones any pass asks of it.
 #pragma once
 
 #include "sph/domain.hpp"
@@ -14,10 +19,31 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
 namespace sph {
+
+// Allocator handing out 64-byte aligned storage (a cache line, an AVX-512 vector).
+template <class T>
+struct AlignedAllocator {
+  using value_type = T;
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U>&) {}
+  T* allocate(size_t n) {
+    const size_t bytes = (n * sizeof(T) + 63) / 64 * 64;
+    if (void* p = std::aligned_alloc(64, bytes)) return static_cast<T*>(p);
+    throw std::bad_alloc();
+  }
+  void deallocate(T* p, size_t) { std::free(p); }
+  template <class U>
+  bool operator==(const AlignedAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const AlignedAllocator<U>&) const { return false; }
+};
 
 class NeighborGrid {
  public:
@@ -26,28 +52,49 @@ class NeighborGrid {
   // periodic side still holds three cells.
   NeighborGrid(const Box& bounds, double support, double skin_fraction = 0.1);
 
-  // Rebuilds the lists unconditionally.
-  void build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y);
+  // Rebuilds the lists unconditionally; `fluid` < 0 means all particles are fluid.
+  void build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   // Rebuilds only if a particle moved more than skin/2 since the last build.
-  void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y);
+  void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   long builds() const { return builds_; }
 
-  // Calls f(b, dx, dy, r2) for every particle b != a with |r_a - r_b| < support
-  // at the last build(), where (dx, dy) = r_a - r_b under the minimum image
-  // convention, in a fixed order (so sums do not depend on the thread count).
+  // Entries readable past the end of any row: the list carries this many
+  // valid particle indices after its last row, so loops that walk rows in
+  // fixed-size blocks may overrun a row (masking the extra entries).
+  static constexpr int kOverrun = 8;
+
+  // Particle a's row: indices [begin, fluid_end) are fluid neighbours,
+  // [fluid_end, end) boundary neighbours, each part in a fixed order (so sums
+  // do not depend on the thread count).
+  struct Row {
+    const int* begin;
+    const int* fluid_end;
+    const int* end;
+  };
+  Row row(int a) const {
+    const int* base = list_.data();
+    return {base + list_start_[a], base + list_split_[a], base + list_start_[a + 1]};
+  }
+
+  // Calls f(b, dx, dy, r2) for every listed neighbour b of a (the row in
+  // order), where (dx, dy) = r_a - r_b under the minimum image convention.
+  // Every particle within the support at the last build() is listed.
   template <class F>
   void for_each_neighbor(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, F&& f) const {
     const double xa = x[a], ya = y[a];
-    for (size_t k = list_start_[a], e = list_start_[a + 1]; k < e; ++k) {
-      const int b = list_[k];
+    const Row r = row(a);
+    for (const int* k = r.begin; k != r.end; ++k) {
+      const int b = *k;
       double dx = xa - x[b], dy = ya - y[b];
       box_.min_image(dx, dy);
       f(b, dx, dy, dx * dx + dy * dy);
     }
   }
 
-  // Neighbour pairs found by the last build (each pair counted twice).
+  // Neighbour entries listed by the last build, all rows together.
   size_t pair_count() const { return list_start_.empty() ? 0 : list_start_.back(); }
+  // Bytes held by the grid and its lists.
+  size_t bytes() const;
 
   double support() const { return support_; }
   double skin() const { return skin_; }
@@ -60,6 +107,7 @@ class NeighborGrid {
   Box box_;
   double support_, skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
+  int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
   int nx_, ny_;
   double cell_w_, cell_h_;
@@ -69,13 +117,21 @@ class NeighborGrid {
   std::vector<int> order_;     // particle indices sorted by cell
   std::vector<int> fill_;      // scratch for the counting sort
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
-  // list_start_[a+1]). Each thread fills its own block first.
-  std::vector<size_t> list_start_;
-  std::vector<int> list_;
-  std::vector<std::vector<int>> thread_lists_;
+  // list_start_[a+1]), its boundary part from list_split_[a]. Each thread
+  // fills its own block first. The list is 64-byte aligned so vectorised
+  // loops over a row split the same way in every process (bit-identical
+  // restarts).
+  std::vector<size_t> list_start_, list_split_;
+  std::vector<int, AlignedAllocator<int>> list_;
+  struct ThreadScratch {
+    std::vector<int> list, boundary, dropped;  // kept between builds: no allocation once sized
+  };
+  std::vector<ThreadScratch> thread_lists_;
 
-  template <class F>
-  void for_each_candidate(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, F&& f) const;
+  // Appends the particles b != a within the list radius to `fluid_out`
+  // (b < fluid) or `boundary_out` (b >= fluid), in cell-stencil order.
+  void append_candidates(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid,
+                         std::vector<int>& fluid_out, std::vector<int>& boundary_out) const;
 };
 
 }  // namespace sph

@@ -2,6 +2,9 @@
 // stateless functor giving the scalar s of a pair's contribution
 //     dv_a/dt += -s * grad_a W_ab,
 // and the pair loop is templated on it, so the choice costs nothing per pair.
+// The loop hands each functor per-particle values it computed once per
+// evaluation: q = particle_term(p, 1/rho) and the inverse density, so a pair
+// costs multiplications only. T is double or simd::Vec (a block of neighbours b).
 #pragma once
 
 namespace sph {
@@ -10,8 +13,10 @@ namespace sph {
 //   PG_a = -sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
 struct SymmetricPressureGradient {
   static constexpr const char* kName = "symmetric";
-  static double coefficient(double pa, double rhoa, double pb, double rhob, double mb) {
-    return mb * (pa / (rhoa * rhoa) + pb / (rhob * rhob));
+  static double particle_term(double p, double inv_rho) { return p * inv_rho * inv_rho; }
+  template <class T>
+  static T coefficient(double qa, double /*inv_rhoa*/, T qb, T /*inv_rhob*/, T mb) {
+    return mb * (qa + qb);
   }
 };
 
@@ -19,8 +24,10 @@ struct SymmetricPressureGradient {
 //   PG_a = -(1/rho_a) sum_b (m_b/rho_b) p_b grad_a W_ab
 struct AsymmetricPressureGradient {
   static constexpr const char* kName = "asymmetric";
-  static double coefficient(double /*pa*/, double rhoa, double pb, double rhob, double mb) {
-    return mb / rhob * pb / rhoa;
+  static double particle_term(double p, double /*inv_rho*/) { return p; }
+  template <class T>
+  static T coefficient(double /*qa*/, double inv_rhoa, T qb, T inv_rhob, T mb) {
+    return mb * inv_rhob * qb * inv_rhoa;
   }
 };
 
@@ -28,8 +35,10 @@ struct AsymmetricPressureGradient {
 //   PG_a = -(1/rho_a) sum_b (m_b/rho_b) (p_b - p_a) grad_a W_ab
 struct DifferencePressureGradient {
   static constexpr const char* kName = "difference";
-  static double coefficient(double pa, double rhoa, double pb, double rhob, double mb) {
-    return mb / rhob * (pb - pa) / rhoa;
+  static double particle_term(double p, double /*inv_rho*/) { return p; }
+  template <class T>
+  static T coefficient(double qa, double inv_rhoa, T qb, T inv_rhob, T mb) {
+    return mb * inv_rhob * (qb - qa) * inv_rhoa;
   }
 };
 

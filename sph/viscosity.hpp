@@ -1,18 +1,19 @@
 // Morris, Fox & Zhu (1997) viscous term, eq. (4) of the seed paper:
 //   dv_a/dt += sum_b m_b (mu_a + mu_b) v_ab / (rho_a rho_b)
-//              * (r_ab . grad_a W_ab) / (|r_ab|^2 + 0.01 h^2),   mu = rho nu.
+//              * (r_ab . grad_a W_ab) / (|r_ab|^2 + eta h^2),   mu = rho nu.
 #pragma once
-
-#include <cmath>
 
 namespace sph {
 
-// Scalar multiplying v_ab for one pair; dw = dW/dr at r = sqrt(r2).
-inline double morris_viscous_coefficient(double mb, double rhoa, double rhob, double nu, double r2,
-                                         double dw, double eps_h2) {
-  const double mu_sum = nu * (rhoa + rhob);
-  const double r = std::sqrt(r2);
-  return mb * mu_sum / (rhoa * rhob) * (r * dw) / (r2 + eps_h2);
+// Scalar multiplying v_ab for one pair, from the inverse densities,
+// r_dot_grad = r_ab . grad_a W_ab = r dW/dr and inv_denominator =
+// 1 / (|r_ab|^2 + eta h^2). With mu = rho nu,
+// (mu_a + mu_b) / (rho_a rho_b) = nu (1/rho_a + 1/rho_b).
+// T: double or simd::Vec.
+template <class T>
+T morris_viscous_coefficient(T mb, double inv_rhoa, T inv_rhob, double nu, T r_dot_grad,
+                             T inv_denominator) {
+  return mb * nu * (inv_rhoa + inv_rhob) * r_dot_grad * inv_denominator;
 }
 
 }  // namespace sph
