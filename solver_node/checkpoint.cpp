@@ -14,7 +14,7 @@ namespace solver {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '1'};
-constexpr uint32_t kVersion = 1, kByteOrder = 0x01020304;
+constexpr uint32_t kVersion = 2, kByteOrder = 0x01020304;
 
 uint64_t fnv1a(const char* p, size_t n) {
   uint64_t h = 1469598103934665603ULL;
@@ -69,7 +69,7 @@ void prepare_checkpoint_dir(const std::string& dir) {
 void write_checkpoint(const std::string& dir, const Checkpoint& c) {
   const int32_t n = static_cast<int32_t>(c.x.size());
   std::string b;
-  b.reserve(96 + c.config_yaml.size() + 6 * sizeof(double) * static_cast<size_t>(n));
+  b.reserve(104 + c.config_yaml.size() + 6 * sizeof(double) * static_cast<size_t>(n));
   b.append(kMagic, sizeof kMagic);
   put(b, kVersion);
   put(b, kByteOrder);
@@ -78,6 +78,7 @@ void write_checkpoint(const std::string& dir, const Checkpoint& c) {
   put(b, c.step);
   put(b, c.t);
   put(b, c.last_dt);
+  put(b, c.max_acceleration);
   put(b, n);
   put(b, c.fluid);
   put(b, static_cast<uint64_t>(c.config_yaml.size()));
@@ -148,6 +149,7 @@ Checkpoint read_checkpoint(const std::string& dir) {
   c.step = r.get<int64_t>();
   c.t = r.get<double>();
   c.last_dt = r.get<double>();
+  c.max_acceleration = r.get<double>();
   const int32_t n = r.get<int32_t>();
   c.fluid = r.get<int32_t>();
   if (n < 0 || c.fluid < 0 || c.fluid > n) throw CheckpointError(path + ": bad particle counts");

@@ -6,16 +6,17 @@
 // Layout (native byte order, little-endian on the x86-64/arm64 we build for;
 // a checkpoint is for resuming on the same kind of machine):
 //   char[8]  magic "SPHCKPT1"
-//   uint32   format version (1)
+//   uint32   format version (2)
 //   uint32   byte-order mark 0x01020304
 //   int64    run_id, start_utime, step
-//   double   t, last_dt
+//   double   t, last_dt, max_acceleration
 //   int32    particles n, fluid particles
 //   uint64   length of the config text, then the text (resolved config YAML)
 //   double   x[n], y[n], u[n], v[n], rho[n], m[n]
 //   uint64   FNV-1a 64 of every byte before it
 // The derived fields (pressure, accelerations, density rate, wall velocities)
-// and the time-step limit are recomputed from these by one evaluation.
+// are recomputed from these by one evaluation; max_acceleration, which sets
+// the next step's limit, is kept because the leapfrog evaluates at half steps.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +32,7 @@ struct Checkpoint {
   int64_t start_utime = 0;
   int64_t step = 0;
   double t = 0, last_dt = 0;
+  double max_acceleration = 0;  // of the last evaluation [m/s^2]
   int32_t fluid = 0;
   std::string config_yaml;  // resolved config of the run
   Eigen::ArrayXd x, y, u, v, rho, m;

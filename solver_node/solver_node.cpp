@@ -48,7 +48,7 @@ void SolverNode::restore(const Checkpoint& c) {
   if (c.fluid != sim_.particles().fluid)
     throw std::invalid_argument("checkpoint holds " + std::to_string(c.fluid) +
                                 " fluid particles, the case builds " + std::to_string(sim_.particles().fluid));
-  sim_.restore(c.step, c.t, c.last_dt, c.x, c.y, c.u, c.v, c.rho, c.m);
+  sim_.restore(c.step, c.t, c.last_dt, c.max_acceleration, c.x, c.y, c.u, c.v, c.rho, c.m);
   run_id_ = c.run_id;
   start_utime_ = c.start_utime;
   chunk_.run_id = run_id_;
@@ -63,6 +63,7 @@ Checkpoint SolverNode::checkpoint() const {
   c.step = sim_.step();
   c.t = sim_.time();
   c.last_dt = sim_.last_dt();
+  c.max_acceleration = sim_.max_acceleration();
   c.fluid = P.fluid;
   c.config_yaml = config_yaml_;
   c.x = P.x;

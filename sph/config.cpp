@@ -25,6 +25,8 @@ SPH_ENUM_NAMES(DensityMethod, {"summation", DensityMethod::Summation},
 SPH_ENUM_NAMES(WallKind, {"morris", WallKind::Morris}, {"adami", WallKind::Adami})
 SPH_ENUM_NAMES(LatticeKind, {"square", LatticeKind::Square}, {"hexagonal", LatticeKind::Hexagonal})
 SPH_ENUM_NAMES(EosKind, {"absolute", EosKind::Absolute}, {"relative", EosKind::Relative})
+SPH_ENUM_NAMES(IntegratorKind, {"midpoint", IntegratorKind::Midpoint},
+               {"leapfrog", IntegratorKind::Leapfrog})
 #undef SPH_ENUM_NAMES
 
 namespace {

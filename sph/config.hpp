@@ -17,6 +17,7 @@ enum class DensityMethod { Summation, Continuity };
 enum class WallKind { Morris, Adami };
 enum class LatticeKind { Square, Hexagonal };
 enum class EosKind { Absolute, Relative };
+enum class IntegratorKind { Midpoint, Leapfrog };
 
 template <> struct EnumNames<CaseKind> {
   static const std::vector<std::pair<const char*, CaseKind>>& list();
@@ -38,6 +39,9 @@ template <> struct EnumNames<LatticeKind> {
 };
 template <> struct EnumNames<EosKind> {
   static const std::vector<std::pair<const char*, EosKind>>& list();
+};
+template <> struct EnumNames<IntegratorKind> {
+  static const std::vector<std::pair<const char*, IntegratorKind>>& list();
 };
 
 struct FluidConfig {
@@ -109,9 +113,13 @@ struct SphConfig {
 struct TimeConfig {
   double t_end = 1.5;          // simulated end time [s]
   std::optional<double> dt;    // fixed time step [s]; absent: the stability limits
+  // midpoint: modified Euler, two evaluations a step; leapfrog:
+  // drift-kick-drift, one evaluation a step (sph/integrator.hpp)
+  IntegratorKind integrator = IntegratorKind::Midpoint;
   template <class V> void visit(V& v) {
     v.field("t_end", t_end, positive());
     v.field("dt", dt, positive());
+    v.choice("integrator", integrator);
   }
 };
 

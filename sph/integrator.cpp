@@ -2,6 +2,13 @@
 
 namespace sph {
 
+namespace {
+// Moves positions back into the box along periodic directions.
+void wrap(const Box& box, Particles& P) {
+  for (int i = 0; i < P.size(); ++i) box.wrap(P.x[i], P.y[i]);
+}
+}  // namespace
+
 void ModifiedEuler::save(const Particles& P) {
   x0_ = P.x;  // Eigen reuses the storage once the size matches
   y0_ = P.y;
@@ -10,22 +17,17 @@ void ModifiedEuler::save(const Particles& P) {
   rho0_ = P.rho;
 }
 
-void ModifiedEuler::wrap(Particles& P) const {
-  for (int i = 0; i < P.size(); ++i) box_.wrap(P.x[i], P.y[i]);
-}
-
 void ModifiedEuler::step(Particles& P, double dt, const Evaluate& evaluate) {
   const int nf = P.fluid;
   save(P);
-  // Predictor to the half step. Boundary particles have zero acceleration,
-  // so the same expressions move them at their solid's velocity.
+  // Predictor to the half step.
   const double half = 0.5 * dt;
   P.x += half * P.u;
   P.y += half * P.v;
   P.u.head(nf) += half * P.ax.head(nf);
   P.v.head(nf) += half * P.ay.head(nf);
   if (density_) P.rho.head(nf) += half * P.drho.head(nf);
-  wrap(P);
+  wrap(box_, P);
   evaluate(P);
   // Corrector from the saved state with midpoint rates.
   P.x = x0_ + dt * P.u;
@@ -33,8 +35,28 @@ void ModifiedEuler::step(Particles& P, double dt, const Evaluate& evaluate) {
   P.u.head(nf) = u0_.head(nf) + dt * P.ax.head(nf);
   P.v.head(nf) = v0_.head(nf) + dt * P.ay.head(nf);
   if (density_) P.rho.head(nf) = rho0_.head(nf) + dt * P.drho.head(nf);
-  wrap(P);
+  wrap(box_, P);
   evaluate(P);
+}
+
+void Leapfrog::step(Particles& P, double dt, const Evaluate& evaluate) {
+  const int nf = P.fluid;
+  const double half = 0.5 * dt;
+  P.x += half * P.u;  // drift
+  P.y += half * P.v;
+  wrap(box_, P);
+  evaluate(P);
+  P.u.head(nf) += dt * P.ax.head(nf);  // kick
+  P.v.head(nf) += dt * P.ay.head(nf);
+  if (density_) P.rho.head(nf) += dt * P.drho.head(nf);
+  P.x += half * P.u;  // drift
+  P.y += half * P.v;
+  wrap(box_, P);
+}
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density) {
+  if (kind == IntegratorKind::Leapfrog) return std::make_unique<Leapfrog>(box, integrate_density);
+  return std::make_unique<ModifiedEuler>(box, integrate_density);
 }
 
 }  // namespace sph

@@ -1,38 +1,74 @@
-// Modified Euler (explicit midpoint) predictor-corrector:
-//   predictor: q* = q^n + dt/2 f(q^n)
-//   corrector: q^{n+1} = q^n + dt f(q*)
-// with q = (r, v, rho); rho is integrated only for continuity density.
-// Boundary particles move with their solid's velocity. Two evaluations a
-// step; the scratch arrays are sized once.
+// Time integrators of q = (r, v, rho); rho is integrated only for continuity
+// density. Boundary particles move with their solid's velocity (their
+// acceleration is zero, so the same expressions move them). Scratch arrays
+// are sized once.
+//
+// ModifiedEuler (`midpoint`), explicit midpoint predictor-corrector, two
+// evaluations a step:
+//   q* = q^n + dt/2 f(q^n),   q^{n+1} = q^n + dt f(q*)
+// On entry the derived fields (accelerations, ...) must belong to q^n; on exit
+// they belong to q^{n+1}.
+//
+// Leapfrog (`leapfrog`), drift-kick-drift, one evaluation a step:
+//   r* = r^n + dt/2 v^n
+//   v^{n+1} = v^n + dt a(r*, v^n, rho^n),  rho^{n+1} = rho^n + dt drho(...)
+//   r^{n+1} = r* + dt/2 v^{n+1}
+// Second order in the position-dependent forces (pressure, body force), first
+// order in the velocity-dependent viscous term. It reads nothing derived at
+// entry, and on exit the derived fields belong to the half step (r*, v^n).
 #pragma once
 
+#include "sph/config.hpp"
 #include "sph/domain.hpp"
 #include "sph/particles.hpp"
 
 #include <Eigen/Core>
 
 #include <functional>
+#include <memory>
 
 namespace sph {
 
-class ModifiedEuler {
+class Integrator {
  public:
   // `evaluate` refreshes the derived fields (ax, ay, drho, ...) from the state.
   using Evaluate = std::function<void(Particles&)>;
+  virtual ~Integrator() = default;
+  // Advances by dt.
+  virtual void step(Particles& particles, double dt, const Evaluate& evaluate) = 0;
+  // Force evaluations a step.
+  virtual int evaluations_per_step() const = 0;
+  // True if the last evaluation of a step is at the step's final state.
+  virtual bool ends_evaluated() const = 0;
+};
 
+class ModifiedEuler final : public Integrator {
+ public:
   ModifiedEuler(const Box& box, bool integrate_density) : box_(box), density_(integrate_density) {}
-
-  // Advances by dt. On entry the derived fields must belong to the current
-  // state; on exit they belong to the new one (evaluate is called last).
-  void step(Particles& particles, double dt, const Evaluate& evaluate);
+  void step(Particles& particles, double dt, const Evaluate& evaluate) override;
+  int evaluations_per_step() const override { return 2; }
+  bool ends_evaluated() const override { return true; }
 
  private:
   void save(const Particles& P);
-  void wrap(Particles& P) const;
 
   Box box_;
   bool density_;
   Eigen::ArrayXd x0_, y0_, u0_, v0_, rho0_;
 };
+
+class Leapfrog final : public Integrator {
+ public:
+  Leapfrog(const Box& box, bool integrate_density) : box_(box), density_(integrate_density) {}
+  void step(Particles& particles, double dt, const Evaluate& evaluate) override;
+  int evaluations_per_step() const override { return 1; }
+  bool ends_evaluated() const override { return false; }
+
+ private:
+  Box box_;
+  bool density_;
+};
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density);
 
 }  // namespace sph

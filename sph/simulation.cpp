@@ -27,7 +27,8 @@ Simulation::Simulation(const Config& config)
     : config_(config),
       setup_(build_case(config)),
       c_(config.resolved_sound_speed()),
-      integrator_(setup_.box, config.sph.density == DensityMethod::Continuity),
+      integrator_(make_integrator(config.time.integrator, setup_.box,
+                                  config.sph.density == DensityMethod::Continuity)),
       exact_(ChannelExact::for_config(config)) {
   config_.sph.sound_speed = c_;  // the resolved config names the c in use
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
@@ -61,16 +62,22 @@ double Simulation::next_dt() const {
 
 void Simulation::advance() {
   const double dt = next_dt();
-  // A checkpoint step ends with freshly built neighbour lists, the lists a
-  // run resumed from its checkpoint starts with: sums then run in the same
-  // order in both, and the resumed run stays bit-identical.
+  // A checkpoint step ends with neighbour lists built at its final
+  // positions, the lists a run resumed from its checkpoint starts with: sums
+  // then run in the same order in both, and the resumed run stays
+  // bit-identical. An integrator that evaluates the final state gets them
+  // before that evaluation, as the resumed run's first evaluation does.
   const long k = config_.output.checkpoint_every;
   const bool rebuild = k > 0 && (step_ + 1) % k == 0;
+  const bool ends_evaluated = integrator_->ends_evaluated();
+  const int last_call = integrator_->evaluations_per_step();
   int calls = 0;
-  integrator_.step(setup_.particles, dt, [&](Particles& P) {
-    if (rebuild && ++calls == 2) grid_->build(P.x, P.y);
-    evaluate(P);
+  Particles& P = setup_.particles;
+  integrator_->step(P, dt, [&](Particles& Q) {
+    if (rebuild && ends_evaluated && ++calls == last_call) grid_->build(Q.x, Q.y, Q.fluid);
+    evaluate(Q);
   });
+  if (rebuild && !ends_evaluated) grid_->build(P.x, P.y, P.fluid);
   last_dt_ = dt;
   ++step_;
   t_ = (config_.time.t_end - t_ == dt) ? config_.time.t_end : t_ + dt;
@@ -81,9 +88,9 @@ bool Simulation::at_checkpoint_step() const {
   return k > 0 && step_ > 0 && step_ % k == 0;
 }
 
-void Simulation::restore(long step, double t, double last_dt, const Eigen::ArrayXd& x,
-                         const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
-                         const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m) {
+void Simulation::restore(long step, double t, double last_dt, double max_acceleration,
+                         const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const Eigen::ArrayXd& u,
+                         const Eigen::ArrayXd& v, const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m) {
   Particles& P = setup_.particles;
   const Eigen::Index n = P.size();
   for (const Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m})
@@ -102,8 +109,9 @@ void Simulation::restore(long step, double t, double last_dt, const Eigen::Array
   step_ = step;
   t_ = t;
   last_dt_ = last_dt;
-  grid_->build(P.x, P.y);
+  grid_->build(P.x, P.y, P.fluid);
   evaluate(P);
+  max_accel_ = max_acceleration;  // the leapfrog's last evaluation was at its half step
 }
 
 Diagnostics Simulation::diagnostics() const {

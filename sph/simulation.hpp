@@ -27,6 +27,8 @@ class Simulation {
   double time() const { return t_; }
   long step() const { return step_; }
   double last_dt() const { return last_dt_; }
+  // Largest fluid acceleration of the last evaluation [m/s^2] (checkpoints).
+  double max_acceleration() const { return max_accel_; }
   // The step the next advance() will take [s].
   double next_dt() const;
 
@@ -37,12 +39,14 @@ class Simulation {
 
   // Restart from saved primary state (a checkpoint): positions, velocities,
   // densities and masses of every particle, in the order the case builds
-  // them. Rebuilds the neighbour lists and evaluates once, as the step that
-  // wrote the checkpoint did (see advance()), so the run continues bit for
-  // bit. Throws std::invalid_argument if the sizes do not match the case.
-  void restore(long step, double t, double last_dt, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-               const Eigen::ArrayXd& u, const Eigen::ArrayXd& v, const Eigen::ArrayXd& rho,
-               const Eigen::ArrayXd& m);
+  // them, and the largest acceleration of the last evaluation (it sets the
+  // next step). Rebuilds the neighbour lists, as the step that wrote the
+  // checkpoint did (see advance()), and evaluates once to refresh the derived
+  // fields, so the run continues bit for bit. Throws std::invalid_argument if
+  // the sizes do not match the case.
+  void restore(long step, double t, double last_dt, double max_acceleration, const Eigen::ArrayXd& x,
+               const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
+               const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m);
   // True when the step just taken is a checkpoint step (output.checkpoint_every).
   bool at_checkpoint_step() const;
 
@@ -61,7 +65,7 @@ class Simulation {
   double c_;
   std::unique_ptr<ForceEvaluator> forces_;
   std::unique_ptr<NeighborGrid> grid_;
-  ModifiedEuler integrator_;
+  std::unique_ptr<Integrator> integrator_;
   std::optional<ChannelExact> exact_;
   double t_ = 0, last_dt_ = 0, max_accel_ = 0;
   long step_ = 0;

@@ -130,7 +130,15 @@ INSTANTIATE_TEST_SUITE_P(
               "sph.pressure_gradient=symmetric"}},
         Case{"poiseuille_wendland_hex_fixed_dt", "poiseuille.yaml",
              {"geometry.particles_across=8", "geometry.lattice=hexagonal", "sph.kernel=wendland_c2",
-              "forcing.body_force=1", "time.t_end=0.01", "time.dt=2e-5", "output.checkpoint_every=150"}}),
+              "forcing.body_force=1", "time.t_end=0.01", "time.dt=2e-5", "output.checkpoint_every=150"}},
+        // The leapfrog evaluates at half steps: the resumed run must take the
+        // saved largest acceleration for its first adaptive step.
+        Case{"poiseuille_leapfrog", "poiseuille.yaml",
+             {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.012",
+              "output.checkpoint_every=100", "time.integrator=leapfrog"}},
+        Case{"couette_leapfrog_continuity", "couette.yaml",
+             {"geometry.particles_across=10", "forcing.wall_velocity=1e-2", "time.t_end=0.015",
+              "output.checkpoint_every=9", "sph.density=continuity", "time.integrator=leapfrog"}}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 solver::Checkpoint small_checkpoint(double x0) {
@@ -139,6 +147,7 @@ solver::Checkpoint small_checkpoint(double x0) {
   c.step = 7;
   c.t = 0.5;
   c.last_dt = 1e-3;
+  c.max_acceleration = 2.5;
   c.fluid = 2;
   c.config_yaml = "case: poiseuille\n";
   for (auto* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) a->setConstant(3, x0);
@@ -153,6 +162,7 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(c.step, 7);
   EXPECT_EQ(c.t, 0.5);
   EXPECT_EQ(c.last_dt, 1e-3);
+  EXPECT_EQ(c.max_acceleration, 2.5);
   EXPECT_EQ(c.fluid, 2);
   EXPECT_EQ(c.config_yaml, "case: poiseuille\n");
   EXPECT_EQ(c.m.size(), 3);

@@ -41,4 +41,24 @@ TEST(Channel, HexagonalLatticeAndContinuityDensityRun) {
   EXPECT_LT(e.linf_rel, 0.03);
 }
 
+TEST(Channel, LeapfrogMatchesMidpointAtSteadyStateAndLagsEarly) {
+  // One evaluation a step instead of two. At steady state the two rules agree
+  // (measured 1e-8 apart in L2). Early on, the leapfrog's viscous term lags by
+  // half a step (first order): measured L2 1.32 % against 1.20 % at t = 0.05 s.
+  const auto steady_mid = run_channel("poiseuille", {"geometry.particles_across=20"});
+  const auto steady_leap =
+      run_channel("poiseuille", {"geometry.particles_across=20", "time.integrator=leapfrog"});
+  EXPECT_NEAR(steady_leap.l2_rel, steady_mid.l2_rel, 1e-5);
+  EXPECT_NEAR(steady_leap.linf_rel, steady_mid.linf_rel, 1e-5);
+  const auto early_mid = run_channel("poiseuille", {"geometry.particles_across=20", "time.t_end=0.05"});
+  const auto early_leap = run_channel(
+      "poiseuille", {"geometry.particles_across=20", "time.t_end=0.05", "time.integrator=leapfrog"});
+  EXPECT_LT(early_leap.l2_rel, early_mid.l2_rel + 2e-3);
+  EXPECT_LT(early_leap.linf_rel, 0.03);
+  const auto couette_mid = run_channel("couette", {"geometry.particles_across=20"});
+  const auto couette_leap =
+      run_channel("couette", {"geometry.particles_across=20", "time.integrator=leapfrog"});
+  EXPECT_NEAR(couette_leap.linf_rel, couette_mid.linf_rel, 1e-5);
+}
+
 }  // namespace
