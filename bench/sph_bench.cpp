@@ -1,19 +1,32 @@
 // Throughput of the SPH core on the Poiseuille and cylinder-lattice cases at
-// several sizes, with 1 thread and with all threads. Prints a Markdown table:
-//   particle-updates/s = particles x steps / wall time of the stepping loop
-//   pair interactions/s = neighbour pairs (each counted once per particle,
-//                         i.e. twice per pair) x 2 evaluations x steps / time
+// several sizes and thread counts. Each row runs in a forked child, so its
+// peak memory is its own. Prints a Markdown table:
+//   particle-updates/s  = particles (fluid + boundary) x steps / wall time of
+//                         the stepping loop
+//   pair interactions/s = listed neighbour entries (each pair once per
+//                         particle of it) x evaluations per step x steps / time
 //   ns / particle / step = 1e9 / particle-updates per second
-//   bytes / particle    = resident memory added by building the run / particles
-//   neighbour share     = time of one list build / time of one step
-//   publish share       = encoding one state snapshot into chunks / time of
-//                         one step x state_every (the default publishing interval)
+//   peak bytes / particle = peak resident memory of the row's process up to
+//                         the end of the timed steps (setup included) over
+//                         what it held before building the run, / particles
+//   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
+//              rebuilt only once a particle has moved half the skin)
+//   one rebuild / step  = time of one forced list rebuild / time of one step
+//   publish / step      = filling and encoding one state snapshot's chunks /
+//                         (time of one step x output.state_every)
 //
 //   build/bin/sph_bench [--sizes 2e3,1e4,1e5,1e6] [--threads 1,2] [--seconds 3]
+//                       [--case NAME] [--set key=value]...
+// Defaults to PySPH's setting for comparison (h = dx, one force evaluation a
+// step): --set sph.h_over_dx=1 --set time.integrator=leapfrog; later --set
+// options override these.
 #include "solver_node/solver_node.hpp"
 #include "sph/simulation.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -36,7 +49,7 @@ long resident_bytes() {
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
   statm >> pages >> resident;
-  return resident * 4096;
+  return resident * sysconf(_SC_PAGESIZE);
 }
 
 std::vector<double> parse_list(const char* text) {
@@ -53,58 +66,67 @@ sph::Config sized_config(const std::string& name, double n, std::vector<std::str
     // Rows across x particles along, walls included: about (across + 10) x along.
     const int across = std::max(10, static_cast<int>(std::sqrt(n)));
     const int along = std::max(16, static_cast<int>(n / (across + 10)));
-    overrides.push_back("geometry.particles_across=" + std::to_string(across));
-    overrides.push_back("geometry.particles_along=" + std::to_string(along));
+    overrides.insert(overrides.begin(), {"geometry.particles_across=" + std::to_string(across),
+                                         "geometry.particles_along=" + std::to_string(along)});
     return sph::Config::load(path, overrides);
   }
   // Lattice: spacing L / side with side^2 ~ n sites (fluid + boundary).
   const int side = std::max(30, static_cast<int>(std::lround(std::sqrt(n))));
   char spacing[64];
   std::snprintf(spacing, sizeof spacing, "geometry.spacing=%.17g", 0.1 / side);
-  overrides.push_back(spacing);
+  overrides.insert(overrides.begin(), spacing);
   return sph::Config::load(path, overrides);
 }
 
+// What a child measures; plain data, sent back through a pipe.
 struct Row {
-  std::string case_name;
-  int particles, threads, steps;
-  double updates_per_s, pairs_per_s, ns_per_update, bytes_per_particle, neighbor_share, publish_share;
+  int particles = 0, threads = 0, steps = 0, evaluations = 0;
+  long rebuilds = 0;
+  double h_over_dx = 0, step_s = 0, list_entries = 0, baseline_bytes = 0, peak_bytes = 0;
+  double build_s = 0, publish_s = 0;
+  int state_every = 0;
+  char integrator[16] = {};
 };
 
 Row measure(const std::string& name, double n, int threads, double budget_s,
             const std::vector<std::string>& overrides) {
   omp_set_num_threads(threads);
+  Row r;
+  r.baseline_bytes = static_cast<double>(resident_bytes());
   sph::Config config = sized_config(name, n, overrides);
-  config.output.progress_period = 1e9;
-  const long rss0 = resident_bytes();
+  config.time.t_end = 1e30;  // the budget ends the timed loop, not the case
   sph::Simulation sim(config);
-  const long rss1 = resident_bytes();
   const int N = sim.particles().size();
   sim.advance();  // warm-up: first lists, caches
+  const long builds0 = sim.neighbor_list_builds();
   int steps = 0;
   const auto t0 = Clock::now();
   while (seconds_since(t0) < budget_s || steps < 2) {
     sim.advance();
     ++steps;
   }
-  const double step_s = seconds_since(t0) / steps;
+  r.step_s = seconds_since(t0) / steps;
+  r.rebuilds = sim.neighbor_list_builds() - builds0;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  r.peak_bytes = usage.ru_maxrss * 1024.0;  // before the grid below adds its own lists
 
-  // Neighbour search alone: a forced rebuild of the lists.
-  sph::NeighborGrid grid(sim.setup().box, 3.0 * sim.setup().h);
-  grid.build(sim.particles().x, sim.particles().y);
+  // Neighbour search alone: forced rebuilds of the run's own kind of lists.
+  const sph::Particles& P = sim.particles();
+  sph::NeighborGrid grid(sim.setup().box, sim.support());
+  grid.build(P.x, P.y, P.fluid);
   const auto tb = Clock::now();
   int builds = 0;
   while (seconds_since(tb) < 0.2 * budget_s || builds < 2) {
-    grid.build(sim.particles().x, sim.particles().y);
+    grid.build(P.x, P.y, P.fluid);
     ++builds;
   }
-  const double build_s = seconds_since(tb) / builds;
+  r.build_s = seconds_since(tb) / builds;
 
-  // Publishing: fill and encode every chunk of one snapshot.
+  // Publishing: fill and encode every chunk of one snapshot, as the solver does.
   sphlcm::state_chunk_t chunk;
   std::vector<uint8_t> buffer;
   const auto tp = Clock::now();
-  const sph::Particles& P = sim.particles();
   const int per = config.output.chunk_particles;
   for (int lo = 0; lo < N; lo += per) {
     const int k = std::min(per, N - lo);
@@ -116,20 +138,44 @@ Row measure(const std::string& name, double n, int threads, double budget_s,
     buffer.resize(chunk.getEncodedSize());
     chunk.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
   }
-  const double publish_s = seconds_since(tp);
+  r.publish_s = seconds_since(tp);
 
-  Row r;
-  r.case_name = name;
   r.particles = N;
   r.threads = threads;
   r.steps = steps;
-  r.updates_per_s = N / step_s;
-  r.pairs_per_s = double(grid.pair_count()) * 2.0 / step_s;
-  r.ns_per_update = 1e9 * step_s / N;
-  r.bytes_per_particle = double(rss1 - rss0) / N;
-  r.neighbor_share = build_s / step_s;
-  r.publish_share = publish_s / (step_s * config.output.state_every);
+  r.evaluations = config.time.integrator == sph::IntegratorKind::Leapfrog ? 1 : 2;
+  r.h_over_dx = config.sph.h_over_dx;
+  r.list_entries = static_cast<double>(grid.pair_count());
+  r.state_every = config.output.state_every;
+  std::snprintf(r.integrator, sizeof r.integrator, "%s", sph::to_string(config.time.integrator));
   return r;
+}
+
+// Runs measure() in a child process; returns false if it failed.
+bool measure_in_child(const std::string& name, double n, int threads, double budget_s,
+                      const std::vector<std::string>& overrides, Row& row) {
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    close(fds[0]);
+    int code = 0;
+    try {
+      const Row r = measure(name, n, threads, budget_s, overrides);
+      code = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r) ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sph_bench: %s: %s\n", name.c_str(), e.what());
+      code = 2;
+    }
+    _exit(code);
+  }
+  close(fds[1]);
+  const bool got = read(fds[0], &row, sizeof row) == static_cast<ssize_t>(sizeof row);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return got && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
@@ -139,28 +185,48 @@ int main(int argc, char** argv) {
   std::vector<double> threads{1, static_cast<double>(omp_get_num_procs())};
   double budget = 3.0;
   std::vector<std::string> cases{"poiseuille", "cylinder_lattice_re003"};
-  std::vector<std::string> overrides;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
-    else if (!std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
+  std::vector<std::string> overrides{"sph.h_over_dx=1", "time.integrator=leapfrog"};
+  for (int i = 1; i < argc; i += 2) {
+    const bool has_value = i + 1 < argc;
+    if (has_value && !std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
+    else if (has_value && !std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
+    else if (has_value && !std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
+    else if (has_value && !std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
+    else if (has_value && !std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME]\n");
+      std::fprintf(stderr,
+                   "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME] "
+                   "[--set key=value]...\n");
       return 2;
     }
   }
-  std::printf("| case | particles | threads | steps timed | particle-updates/s | pair interactions/s "
-              "| ns / particle / step | bytes / particle | neighbour build / step | publish / step |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  try {
+    for (const auto& name : cases) sized_config(name, sizes.front(), overrides);  // bad --set: fail now
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph_bench: %s\n", e.what());
+    return 2;
+  }
+  std::printf("| case | particles | h/dx | integrator | threads | steps timed | particle-updates/s "
+              "| pair interactions/s | ns / particle / step | peak bytes / particle | rebuilds "
+              "| one rebuild / step | publish / step |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  int failures = 0;
   for (const auto& name : cases)
     for (double n : sizes)
       for (double t : threads) {
-        const Row r = measure(name, n, static_cast<int>(t), budget, overrides);
-        std::printf("| %s | %d | %d | %d | %.3g | %.3g | %.0f | %.0f | %.1f %% | %.2f %% |\n",
-                    r.case_name.c_str(), r.particles, r.threads, r.steps, r.updates_per_s, r.pairs_per_s,
-                    r.ns_per_update, r.bytes_per_particle, 100 * r.neighbor_share, 100 * r.publish_share);
+        Row r;
+        if (!measure_in_child(name, n, static_cast<int>(t), budget, overrides, r)) {
+          std::fprintf(stderr, "sph_bench: %s at %g particles, %g threads failed\n", name.c_str(), n, t);
+          ++failures;
+          continue;
+        }
+        const double updates = r.particles / r.step_s;
+        std::printf("| %s | %d | %g | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.0f %% | %.3f %% |\n",
+                    name.c_str(), r.particles, r.h_over_dx, r.integrator, r.threads, r.steps, updates,
+                    r.list_entries * r.evaluations / r.step_s, 1e9 / updates,
+                    (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, 100 * r.build_s / r.step_s,
+                    100 * r.publish_s / (r.step_s * r.state_every));
         std::fflush(stdout);
       }
+  return failures ? 1 : 0;
 }

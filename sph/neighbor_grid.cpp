@@ -11,7 +11,7 @@
 namespace sph {
 
 NeighborGrid::NeighborGrid(const Box& bounds, double support, double skin_fraction)
-    : box_(bounds), support_(support), skin_(skin_fraction * support) {
+    : box_(bounds), image_(bounds), support_(support), skin_(skin_fraction * support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
   if (box_.periodic_x) skin_ = std::min(skin_, box_.lx() / 3.0 - support);
   if (box_.periodic_y) skin_ = std::min(skin_, box_.ly() / 3.0 - support);
@@ -65,13 +65,25 @@ void NeighborGrid::append_candidates(int a, const Eigen::ArrayXd& x, const Eigen
   for (int k = 0; k < 9; ++k) {
     const int c = cells[k];
     if (c < 0) continue;
-    for (int s = start_[c], e = start_[c + 1]; s < e; ++s) {
+    const int s0 = start_[c], s1 = start_[c + 1];
+    // Branch-free appends: every candidate is written, and the end advances
+    // only for accepted ones (about a third), which a branch would mispredict.
+    size_t nf = fluid_out.size(), nb = boundary_out.size();
+    fluid_out.resize(nf + (s1 - s0));
+    boundary_out.resize(nb + (s1 - s0));
+    int *fo = fluid_out.data(), *bo = boundary_out.data();
+    for (int s = s0; s < s1; ++s) {
       const int b = order_[s];
-      if (b == a) continue;
-      double dx = xa - x[b], dy = ya - y[b];
-      box_.min_image(dx, dy);
-      if (dx * dx + dy * dy < support2_) (b < fluid ? fluid_out : boundary_out).push_back(b);
+      double dx = xa - x_sorted_[s], dy = ya - y_sorted_[s];
+      image_.apply(dx, dy);
+      const bool keep = (dx * dx + dy * dy < support2_) & (b != a);
+      fo[nf] = b;
+      nf += keep & (b < fluid);
+      bo[nb] = b;
+      nb += keep & (b >= fluid);
     }
+    fluid_out.resize(nf);
+    boundary_out.resize(nb);
   }
 }
 
@@ -79,7 +91,7 @@ size_t NeighborGrid::bytes() const {
   return list_.capacity() * sizeof(int) + (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
          (cell_of_.capacity() + order_.capacity() + start_.capacity() + fill_.capacity() +
           stencil_.capacity()) * sizeof(int) +
-         (x_built_.size() + y_built_.size()) * sizeof(double);
+         (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
 }
 
 void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
@@ -109,6 +121,12 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   fill_.assign(start_.begin(), start_.end() - 1);
   for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
+  x_sorted_.resize(n);
+  y_sorted_.resize(n);
+  for (int s = 0; s < n; ++s) {
+    x_sorted_[s] = x[order_[s]];
+    y_sorted_[s] = y[order_[s]];
+  }
 
   // Neighbour lists: each thread lists a contiguous block of particles into
   // its own buffer, then the blocks are copied into place in thread order.

@@ -105,6 +105,7 @@ class NeighborGrid {
   int cell_index(double x, double y) const;
 
   Box box_;
+  PeriodicImage image_;
   double support_, skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
   int fluid_built_ = -1;              // the fluid count given to the last build
@@ -115,6 +116,7 @@ class NeighborGrid {
   std::vector<int> cell_of_;   // cell of each particle
   std::vector<int> start_;     // first slot of each cell in order_, size cells+1
   std::vector<int> order_;     // particle indices sorted by cell
+  Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   std::vector<int> fill_;      // scratch for the counting sort
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. Each thread

@@ -36,6 +36,8 @@ class Simulation {
   const CaseSetup& setup() const { return setup_; }
   const Particles& particles() const { return setup_.particles; }
   double sound_speed() const { return c_; }
+  // Kernel support radius [m].
+  double support() const { return forces_->support(); }
 
   // Restart from saved primary state (a checkpoint): positions, velocities,
   // densities and masses of every particle, in the order the case builds
