@@ -35,11 +35,15 @@ class PairLoop final : public ForceEvaluator {
 
   void evaluate(Particles& P, NeighborGrid& grid) override {
     grid.update(P.x, P.y, P.fluid);
+    const int n = P.size();
+    for (Eigen::ArrayXd* a : {&inv_rho_, &q_, &seen_u_, &seen_v_}) a->resize(n);  // no-op once sized
     if (prm_.density == DensityMethod::Summation) sum_density(P, grid);
-    const int nf = P.fluid;
-    for (int a = 0; a < nf; ++a) P.p[a] = prm_.eos.pressure(P.rho[a]);
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < P.fluid; ++a) {
+      P.p[a] = prm_.eos.pressure(P.rho[a]);
+      set_particle_terms(P, a, P.u[a], P.v[a]);
+    }
     update_boundary(P, grid);
-    particle_terms(P);
     accelerate(P, grid);
   }
 
@@ -67,10 +71,16 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
-  void update_boundary(Particles& P, const NeighborGrid& grid) const {
+  // Boundary pressure, density and (Adami) ghost velocity, then the
+  // boundary particles' pair-loop terms.
+  void update_boundary(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
     if constexpr (std::is_same_v<Wall, MorrisWall>) {
-      for (int w = nf; w < n; ++w) P.p[w] = prm_.eos.pressure(P.rho[w]);
+#pragma omp parallel for schedule(static)
+      for (int w = nf; w < n; ++w) {
+        P.p[w] = prm_.eos.pressure(P.rho[w]);
+        set_particle_terms(P, w, P.u[w], P.v[w]);  // velocity unused: Morris's beta replaces it
+      }
     } else {
       const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
       const double *p = P.p.data(), *rho = P.rho.data();
@@ -110,30 +120,19 @@ class PairLoop final : public ForceEvaluator {
           P.wall_u[w - nf] = s.vx;
           P.wall_v[w - nf] = s.vy;
         }
+        set_particle_terms(P, w, P.wall_u[w - nf], P.wall_v[w - nf]);
       }
     }
   }
 
   // Per-particle values the pair loop reads: 1/rho, the formulation's
-  // pressure term, and the velocity each particle shows in the viscous term
+  // pressure term, and the velocity the particle shows in the viscous term
   // (its own for fluid, the Adami ghost velocity for boundary particles).
-  void particle_terms(const Particles& P) {
-    const int n = P.size(), nf = P.fluid;
-    inv_rho_.resize(n);
-    q_.resize(n);
-    seen_u_.resize(n);
-    seen_v_.resize(n);
-    inv_rho_ = P.rho.inverse();
-    for (int i = 0; i < n; ++i) q_[i] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
-    seen_u_.head(nf) = P.u.head(nf);
-    seen_v_.head(nf) = P.v.head(nf);
-    if constexpr (std::is_same_v<Wall, AdamiWall>) {
-      seen_u_.tail(n - nf) = P.wall_u;
-      seen_v_.tail(n - nf) = P.wall_v;
-    } else {
-      seen_u_.tail(n - nf) = P.u.tail(n - nf);  // unused: Morris's beta replaces them
-      seen_v_.tail(n - nf) = P.v.tail(n - nf);
-    }
+  void set_particle_terms(const Particles& P, int i, double seen_u, double seen_v) {
+    inv_rho_[i] = 1.0 / P.rho[i];
+    q_[i] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
+    seen_u_[i] = seen_u;
+    seen_v_[i] = seen_v;
   }
 
   // Sums the pair terms of fluid particle a over neighbours nb[0..count).
