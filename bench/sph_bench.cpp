@@ -12,11 +12,18 @@
 //   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
 //              rebuilt only once a particle has moved half the skin)
 //   one rebuild / step  = time of one forced list rebuild / time of one step
+//   reorder / step      = one sort of the fluid particles by cell plus the list
+//                         rebuild it needs / (time of one step x sph.reorder_every)
+//                         (config default when the run itself never reorders)
 //   publish / step      = filling and encoding one state snapshot's chunks /
 //                         (time of one step x output.state_every)
+//   order = fluid particle order in memory: cell (sorted by cell at setup and
+//           every sph.reorder_every steps), build (the case's rows,
+//           sph.reorder_every=0), random (--shuffle: a random permutation,
+//           never sorted; what locality is worth)
 //
 //   build/bin/sph_bench [--sizes 2e3,1e4,1e5,1e6] [--threads 1,2] [--seconds 3]
-//                       [--case NAME] [--set key=value]...
+//                       [--case NAME] [--shuffle] [--set key=value]...
 // Defaults to PySPH's setting for comparison (h = dx, one force evaluation a
 // step): --set sph.h_over_dx=1 --set time.integrator=leapfrog; later --set
 // options override these.
@@ -28,11 +35,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <numeric>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,19 +94,37 @@ struct Row {
   int particles = 0, threads = 0, steps = 0, evaluations = 0;
   long rebuilds = 0;
   double h_over_dx = 0, step_s = 0, list_entries = 0, baseline_bytes = 0, peak_bytes = 0;
-  double build_s = 0, publish_s = 0;
-  int state_every = 0;
+  double build_s = 0, reorder_s = 0, publish_s = 0;
+  int state_every = 0, reorder_every = 0;
   char integrator[16] = {};
+  char order[8] = {};
 };
 
-Row measure(const std::string& name, double n, int threads, double budget_s,
+// Puts the fluid particles in a random order (through restore(), as a
+// checkpoint would load them); the run must not reorder them again.
+void shuffle_fluid(sph::Simulation& sim) {
+  const sph::Particles& P = sim.particles();
+  std::vector<int> perm(P.fluid);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(12345));
+  std::array<Eigen::ArrayXd, 6> s{P.x, P.y, P.u, P.v, P.rho, P.m};
+  const std::array<const Eigen::ArrayXd*, 6> from{&P.x, &P.y, &P.u, &P.v, &P.rho, &P.m};
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < P.fluid; ++i) s[k][i] = (*from[k])[perm[i]];
+  sim.restore(sim.step(), sim.time(), sim.last_dt(), sim.max_acceleration(), s[0], s[1], s[2], s[3],
+              s[4], s[5]);
+}
+
+Row measure(const std::string& name, double n, int threads, double budget_s, bool shuffle,
             const std::vector<std::string>& overrides) {
   omp_set_num_threads(threads);
   Row r;
   r.baseline_bytes = static_cast<double>(resident_bytes());
   sph::Config config = sized_config(name, n, overrides);
   config.time.t_end = 1e30;  // the budget ends the timed loop, not the case
+  if (shuffle) config.sph.reorder_every = 0;
   sph::Simulation sim(config);
+  if (shuffle) shuffle_fluid(sim);
   const int N = sim.particles().size();
   sim.advance();  // warm-up: first lists, caches
   const long builds0 = sim.neighbor_list_builds();
@@ -123,6 +152,19 @@ Row measure(const std::string& name, double n, int threads, double budget_s,
   }
   r.build_s = seconds_since(tb) / builds;
 
+  // Reordering by cell, on a copy of the particles, with the rebuild it forces.
+  sph::Particles copy = P;
+  sph::CellReorder reorder;
+  const auto tr = Clock::now();
+  int reorders = 0;
+  while (seconds_since(tr) < 0.2 * budget_s || reorders < 2) {
+    reorder.apply(copy, grid);
+    grid.build(copy.x, copy.y, copy.fluid);
+    ++reorders;
+  }
+  r.reorder_s = seconds_since(tr) / reorders;
+  r.reorder_every = config.sph.reorder_every ? config.sph.reorder_every : sph::SphConfig{}.reorder_every;
+
   // Publishing: fill and encode every chunk of one snapshot, as the solver does.
   sphlcm::state_chunk_t chunk;
   std::vector<uint8_t> buffer;
@@ -148,11 +190,12 @@ Row measure(const std::string& name, double n, int threads, double budget_s,
   r.list_entries = static_cast<double>(grid.pair_count());
   r.state_every = config.output.state_every;
   std::snprintf(r.integrator, sizeof r.integrator, "%s", sph::to_string(config.time.integrator));
+  std::snprintf(r.order, sizeof r.order, "%s", shuffle ? "random" : config.sph.reorder_every ? "cell" : "build");
   return r;
 }
 
 // Runs measure() in a child process; returns false if it failed.
-bool measure_in_child(const std::string& name, double n, int threads, double budget_s,
+bool measure_in_child(const std::string& name, double n, int threads, double budget_s, bool shuffle,
                       const std::vector<std::string>& overrides, Row& row) {
   int fds[2];
   if (pipe(fds) != 0) return false;
@@ -162,7 +205,7 @@ bool measure_in_child(const std::string& name, double n, int threads, double bud
     close(fds[0]);
     int code = 0;
     try {
-      const Row r = measure(name, n, threads, budget_s, overrides);
+      const Row r = measure(name, n, threads, budget_s, shuffle, overrides);
       code = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r) ? 0 : 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sph_bench: %s: %s\n", name.c_str(), e.what());
@@ -186,9 +229,13 @@ int main(int argc, char** argv) {
   double budget = 3.0;
   std::vector<std::string> cases{"poiseuille", "cylinder_lattice_re003"};
   std::vector<std::string> overrides{"sph.h_over_dx=1", "time.integrator=leapfrog"};
+  bool shuffle = false;
   for (int i = 1; i < argc; i += 2) {
     const bool has_value = i + 1 < argc;
-    if (has_value && !std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--shuffle")) {
+      shuffle = true;
+      --i;  // a flag: no value
+    } else if (has_value && !std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
@@ -196,7 +243,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME] "
-                   "[--set key=value]...\n");
+                   "[--shuffle] [--set key=value]...\n");
       return 2;
     }
   }
@@ -206,25 +253,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sph_bench: %s\n", e.what());
     return 2;
   }
-  std::printf("| case | particles | h/dx | integrator | threads | steps timed | particle-updates/s "
+  std::printf("| case | particles | h/dx | integrator | order | threads | steps timed | particle-updates/s "
               "| pair interactions/s | ns / particle / step | peak bytes / particle | rebuilds "
-              "| one rebuild / step | publish / step |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| one rebuild / step | reorder / step | publish / step |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
   for (const auto& name : cases)
     for (double n : sizes)
       for (double t : threads) {
         Row r;
-        if (!measure_in_child(name, n, static_cast<int>(t), budget, overrides, r)) {
+        if (!measure_in_child(name, n, static_cast<int>(t), budget, shuffle, overrides, r)) {
           std::fprintf(stderr, "sph_bench: %s at %g particles, %g threads failed\n", name.c_str(), n, t);
           ++failures;
           continue;
         }
         const double updates = r.particles / r.step_s;
-        std::printf("| %s | %d | %g | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.0f %% | %.3f %% |\n",
-                    name.c_str(), r.particles, r.h_over_dx, r.integrator, r.threads, r.steps, updates,
+        std::printf("| %s | %d | %g | %s | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.0f %% | %.2f %% | %.3f %% |\n",
+                    name.c_str(), r.particles, r.h_over_dx, r.integrator, r.order, r.threads, r.steps, updates,
                     r.list_entries * r.evaluations / r.step_s, 1e9 / updates,
                     (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, 100 * r.build_s / r.step_s,
+                    100 * r.reorder_s / (r.step_s * r.reorder_every),
                     100 * r.publish_s / (r.step_s * r.state_every));
         std::fflush(stdout);
       }

@@ -223,6 +223,7 @@ nlohmann::json SolverNode::summary(const std::string& status) const {
   j["kernel"] = sph::to_string(c.sph.kernel);
   j["wall"] = sph::to_string(c.sph.wall);
   j["density"] = sph::to_string(c.sph.density);
+  j["integrator"] = sph::to_string(c.time.integrator);
   j["lattice"] = sph::to_string(c.geometry.lattice);
   j["sound_speed"] = sim_.sound_speed();
   j["h_over_dx"] = c.sph.h_over_dx;

@@ -94,6 +94,7 @@ struct SphConfig {
   double viscosity_eta = 0.01;        // eta in the viscous term's |r|^2 + eta h^2 [-]
   EosKind eos = EosKind::Absolute;    // absolute: p = c^2 rho; relative: c^2 (rho - rho0) + p_b
   double background_pressure = 0.0;   // p_b of the relative EOS [Pa]
+  int reorder_every = 1000;           // sort fluid particles by cell every N steps; 0 = never [-]
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);
     v.field("sound_speed", sound_speed, positive());
@@ -107,6 +108,7 @@ struct SphConfig {
     v.field("viscosity_eta", viscosity_eta, between(1e-8, 1.0));
     v.choice("eos", eos);
     v.field("background_pressure", background_pressure, non_negative());
+    v.field("reorder_every", reorder_every, non_negative());
   }
 };
 

@@ -10,6 +10,20 @@
 
 namespace sph {
 
+void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>& start,
+                   std::vector<int>& order) {
+  const int n = static_cast<int>(keys.size());
+  start.assign(static_cast<size_t>(key_count) + 1, 0);
+  for (int k : keys) ++start[k + 1];
+  for (int k = 0; k < key_count; ++k) start[k + 1] += start[k];
+  order.resize(n);
+  // Placing advances start[k] to the end of key k, the old start[k + 1];
+  // shifting down by one restores the starts without a second array.
+  for (int i = 0; i < n; ++i) order[start[keys[i]]++] = i;
+  for (int k = key_count; k > 0; --k) start[k] = start[k - 1];
+  start[0] = 0;
+}
+
 NeighborGrid::NeighborGrid(const Box& bounds, double support, double skin_fraction)
     : box_(bounds), image_(bounds), support_(support), skin_(skin_fraction * support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
@@ -89,7 +103,7 @@ void NeighborGrid::append_candidates(int a, const Eigen::ArrayXd& x, const Eigen
 
 size_t NeighborGrid::bytes() const {
   return list_.capacity() * sizeof(int) + (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
-         (cell_of_.capacity() + order_.capacity() + start_.capacity() + fill_.capacity() +
+         (cell_of_.capacity() + order_.capacity() + start_.capacity() +
           stencil_.capacity()) * sizeof(int) +
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
 }
@@ -112,15 +126,8 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   y_built_ = y;
   ++builds_;
   cell_of_.resize(n);
-  order_.resize(n);
-  std::fill(start_.begin(), start_.end(), 0);
-  for (int i = 0; i < n; ++i) {
-    cell_of_[i] = cell_index(x[i], y[i]);
-    ++start_[cell_of_[i] + 1];
-  }
-  for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  fill_.assign(start_.begin(), start_.end() - 1);
-  for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
+  for (int i = 0; i < n; ++i) cell_of_[i] = cell_index(x[i], y[i]);
+  counting_sort(cell_of_, cell_count(), start_, order_);
   x_sorted_.resize(n);
   y_sorted_.resize(n);
   for (int s = 0; s < n; ++s) {

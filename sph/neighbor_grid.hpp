@@ -45,6 +45,12 @@ struct AlignedAllocator {
   bool operator!=(const AlignedAllocator<U>&) const { return false; }
 };
 
+// Stable counting sort of the indices [0, keys.size()) by key, keys in
+// [0, key_count): `order` lists them key by key, `start[k]` is the first slot
+// of key k (key_count + 1 entries). O(n + key_count), no allocation once sized.
+void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>& start,
+                   std::vector<int>& order);
+
 class NeighborGrid {
  public:
   // `bounds` must contain every particle along non-periodic directions.
@@ -96,14 +102,16 @@ class NeighborGrid {
   // Bytes held by the grid and its lists.
   size_t bytes() const;
 
+  // The cell holding (x, y): cy * cells_x() + cx, the binning build() uses.
+  int cell_index(double x, double y) const;
+  int cell_count() const { return nx_ * ny_; }
+
   double support() const { return support_; }
   double skin() const { return skin_; }
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
 
  private:
-  int cell_index(double x, double y) const;
-
   Box box_;
   PeriodicImage image_;
   double support_, skin_, support2_;  // support2_: (support + skin)^2, the list radius
@@ -117,7 +125,6 @@ class NeighborGrid {
   std::vector<int> start_;     // first slot of each cell in order_, size cells+1
   std::vector<int> order_;     // particle indices sorted by cell
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
-  std::vector<int> fill_;      // scratch for the counting sort
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. Each thread
   // fills its own block first. The list is 64-byte aligned so vectorised

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 
 namespace sph {
@@ -33,13 +34,17 @@ struct Particles {
   int boundary() const { return size() - fluid; }
   ParticleKind kind(int i) const { return i < fluid ? ParticleKind::Fluid : ParticleKind::Boundary; }
 
+  // The arrays holding one value per particle (not the boundary-only ones).
+  std::array<Eigen::ArrayXd*, 13> per_particle() {
+    return {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &wall_ax, &wall_ay};
+  }
+
   // Sizes every array for `fluid_count` fluid and `boundary_count` boundary
   // particles, zero-filled.
   void resize(int fluid_count, int boundary_count) {
     const int n = fluid_count + boundary_count;
     fluid = fluid_count;
-    for (Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &wall_ax, &wall_ay})
-      a->setZero(n);
+    for (Eigen::ArrayXd* a : per_particle()) a->setZero(n);
     solid.setZero(boundary_count);
     wall_u.setZero(boundary_count);
     wall_v.setZero(boundary_count);

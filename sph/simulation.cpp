@@ -34,6 +34,7 @@ Simulation::Simulation(const Config& config)
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
                                  setup_.solids);
   grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support());
+  if (config_.sph.reorder_every > 0) reorder_by_cell();
   evaluate(setup_.particles);
   if (config_.time.dt) {
     const auto limits = time_step_limits(setup_.h, c_, config_.fluid.nu, max_accel_);
@@ -60,7 +61,17 @@ double Simulation::next_dt() const {
   return dt;
 }
 
+void Simulation::reorder_by_cell() {
+  Particles& P = setup_.particles;
+  reorder_.apply(P, *grid_);
+  grid_->build(P.x, P.y, P.fluid);
+}
+
 void Simulation::advance() {
+  // Between steps, so no integrator holds per-particle state: a function of
+  // the step count and the positions, which a resumed run repeats.
+  const int r = config_.sph.reorder_every;
+  if (r > 0 && step_ > 0 && step_ % r == 0) reorder_by_cell();
   const double dt = next_dt();
   // A checkpoint step ends with neighbour lists built at its final
   // positions, the lists a run resumed from its checkpoint starts with: sums

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sph/cases.hpp"
+#include "sph/cell_reorder.hpp"
 #include "sph/config.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/exact.hpp"
@@ -40,11 +41,12 @@ class Simulation {
   double support() const { return forces_->support(); }
 
   // Restart from saved primary state (a checkpoint): positions, velocities,
-  // densities and masses of every particle, in the order the case builds
-  // them, and the largest acceleration of the last evaluation (it sets the
-  // next step). Rebuilds the neighbour lists, as the step that wrote the
-  // checkpoint did (see advance()), and evaluates once to refresh the derived
-  // fields, so the run continues bit for bit. Throws std::invalid_argument if
+  // densities and masses of every particle, in the run's order at that step
+  // (sph.reorder_every permutes the fluid particles), and the largest
+  // acceleration of the last evaluation (it sets the next step). Rebuilds
+  // the neighbour lists, as the step that wrote the checkpoint did (see
+  // advance()), and evaluates once to refresh the derived fields, so the run
+  // continues bit for bit. Throws std::invalid_argument if
   // the sizes do not match the case.
   void restore(long step, double t, double last_dt, double max_acceleration, const Eigen::ArrayXd& x,
                const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
@@ -61,6 +63,8 @@ class Simulation {
 
  private:
   void evaluate(Particles& particles);
+  // Sorts the fluid particles by cell (sph.reorder_every) and rebuilds the lists.
+  void reorder_by_cell();
 
   Config config_;
   CaseSetup setup_;
@@ -68,6 +72,7 @@ class Simulation {
   std::unique_ptr<ForceEvaluator> forces_;
   std::unique_ptr<NeighborGrid> grid_;
   std::unique_ptr<Integrator> integrator_;
+  CellReorder reorder_;
   std::optional<ChannelExact> exact_;
   double t_ = 0, last_dt_ = 0, max_accel_ = 0;
   long step_ = 0;

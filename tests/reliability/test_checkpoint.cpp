@@ -123,10 +123,10 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         Case{"poiseuille", "poiseuille.yaml",
              {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.012",
-              "output.checkpoint_every=100"}},
+              "output.checkpoint_every=100", "sph.reorder_every=50"}},
         Case{"couette_continuity_morris", "couette.yaml",
              {"geometry.particles_across=10", "forcing.wall_velocity=1e-2", "time.t_end=0.015",
-              "output.checkpoint_every=9", "sph.density=continuity", "sph.wall=morris",
+              "output.checkpoint_every=9", "sph.density=continuity", "sph.wall=morris", "sph.reorder_every=7",
               "sph.pressure_gradient=symmetric"}},
         Case{"poiseuille_wendland_hex_fixed_dt", "poiseuille.yaml",
              {"geometry.particles_across=8", "geometry.lattice=hexagonal", "sph.kernel=wendland_c2",

@@ -10,7 +10,8 @@ namespace {
 sph::Particles run_with_threads(const std::string& name, int threads) {
   omp_set_num_threads(threads);
   auto config = sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml",
-                                  {"time.t_end=0.02", "geometry.particles_across=16"});
+                                  {"time.t_end=0.02", "geometry.particles_across=16",
+                                   "sph.reorder_every=5"});
   if (name == "cylinder_lattice_re003") config.time.t_end = 0.5;
   sph::Simulation sim(config);
   while (!sim.finished()) sim.advance();
