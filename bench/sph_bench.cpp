@@ -2,7 +2,8 @@
 // several sizes and thread counts. Each row runs in a forked child, so its
 // peak memory is its own. Prints a Markdown table:
 //   particle-updates/s  = particles (fluid + boundary) x steps / wall time of
-//                         the stepping loop
+//                         the stepping loop (the fastest of five equal
+//                         segments of the time budget)
 //   pair interactions/s = listed neighbour entries (each pair once per
 //                         particle of it) x evaluations per step x steps / time
 //   ns / particle / step = 1e9 / particle-updates per second
@@ -128,13 +129,20 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   const int N = sim.particles().size();
   sim.advance();  // warm-up: first lists, caches
   const long builds0 = sim.neighbor_list_builds();
+  // The budget in five segments; the fastest segment's time per step is
+  // reported (this VM's speed drifts by +-15 % over seconds).
   int steps = 0;
-  const auto t0 = Clock::now();
-  while (seconds_since(t0) < budget_s || steps < 2) {
-    sim.advance();
-    ++steps;
+  r.step_s = 1e300;
+  for (int segment = 0; segment < 5; ++segment) {
+    int k = 0;
+    const auto t0 = Clock::now();
+    while (seconds_since(t0) < 0.2 * budget_s || k < 2) {
+      sim.advance();
+      ++k;
+    }
+    r.step_s = std::min(r.step_s, seconds_since(t0) / k);
+    steps += k;
   }
-  r.step_s = seconds_since(t0) / steps;
   r.rebuilds = sim.neighbor_list_builds() - builds0;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

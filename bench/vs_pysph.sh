@@ -359,14 +359,18 @@ if [[ $do_tts == 1 ]]; then
   t_end_a=$(calc "repr((round($tts_t_end / $p_dt) - 0.5) * $dt_a)")
   record_ours tts-ours "$tts_every" "${pois_args[@]}" --set geometry.particles_along="$p_cols" \
     --set time.dt="$dt_a" --set time.t_end="$t_end_a"
-  # (b) our shipped numerics (config/poiseuille.yaml: h = 1.5 dx, adaptive dt)
-  #     on the same physical problem and the same particle rows and columns.
+  # (b) our shipped numerics (config/poiseuille.yaml: h = 1.5 dx, adaptive dt,
+  #     midpoint) on the same physical problem and the same particle rows and
+  #     columns; (c) the same with the leapfrog (one evaluation a step).
   h_def=$(calc "1.5 * $p_W / $p_rows")
   every_def=$(calc "max(1, round($tts_every * $p_dt / (0.125 * $h_def**2 / $p_nu)))")
-  record_ours tts-ours-default "$every_def" --config "$repo/config/poiseuille.yaml" \
-    --set geometry.width="$p_W" --set geometry.particles_across="$p_rows" --set geometry.particles_along="$p_cols" \
-    --set fluid.nu="$p_nu" --set fluid.rho0="$p_rho" --set forcing.body_force="$p_F" \
-    --set time.t_end="$tts_t_end"
+  for integ in midpoint leapfrog; do
+    name=tts-ours-default; [[ $integ == leapfrog ]] && name=tts-ours-default-leapfrog
+    record_ours "$name" "$every_def" --config "$repo/config/poiseuille.yaml" \
+      --set geometry.width="$p_W" --set geometry.particles_across="$p_rows" --set geometry.particles_along="$p_cols" \
+      --set fluid.nu="$p_nu" --set fluid.rho0="$p_rho" --set forcing.body_force="$p_F" \
+      --set time.t_end="$tts_t_end" --set time.integrator="$integ"
+  done
 
   tts_row() {  # LABEL NUMERICS PARTICLES C DT FIRSTJSON STEPS_TOTAL WALL_TOTAL CORRECTED?
     local f=$6 dt
@@ -385,13 +389,16 @@ if [[ $do_tts == 1 ]]; then
   tts_row "PySPH $pysph_version poiseuille" "TVF, $p_kernel, h = $p_hdx dx, PEC (1 force evaluation/step)" \
     "$(json "$pp" total)" "$p_c0" "$p_dt" "$d.first.json" "$(json "$d.json" steps)" "$(json "$d.json" run_s)" 1
   s="$work/tts-ours.json"
-  tts_row "ours, PySPH's numerics" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), fixed dt, $(json "$s" wall) walls" \
+  tts_row "(a) ours, PySPH's numerics" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), fixed dt, $(json "$s" wall) walls" \
     "$(json "$s" particles)" "$(json "$s" sound_speed)" "$dt_a" \
     "$work/tts-ours.first.json" "$(json "$s" steps)" "$(json "$s" wall_s)" 0
-  s="$work/tts-ours-default.json"
-  tts_row "ours, shipped numerics" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), adaptive dt, $(json "$s" wall) walls" \
-    "$(json "$s" particles)" "$(json "$s" sound_speed)" "mean $(calc "$(json "$s" t) / $(json "$s" steps)")" \
-    "$work/tts-ours-default.first.json" "$(json "$s" steps)" "$(json "$s" wall_s)" 0
+  for name in tts-ours-default tts-ours-default-leapfrog; do
+    s="$work/$name.json"
+    label="(b) ours, shipped numerics"; [[ $name == *leapfrog ]] && label="(c) ours, shipped numerics + leapfrog"
+    tts_row "$label" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), adaptive dt, $(json "$s" wall) walls" \
+      "$(json "$s" particles)" "$(json "$s" sound_speed)" "mean $(calc "$(json "$s" t) / $(json "$s" steps)")" \
+      "$work/$name.first.json" "$(json "$s" steps)" "$(json "$s" wall_s)" 0
+  done
 fi
 
 # ------------------------------------------------------------------ report
@@ -458,7 +465,7 @@ if [[ $do_tts == 1 ]]; then
   echo "wall s = wall clock from the start of stepping to the first sample with L2 < $threshold: PySPH, mtime of"
   echo "that dump minus the step-0 dump's (dumps every $tts_every steps, .hdf5); ours, the publish utime"
   echo "of that SPH_STATE snapshot minus the step-0 snapshot's (recorded with lcm-logger; snapshots every"
-  echo "$tts_every steps for (a), $every_def for (b), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time)."
+  echo "$tts_every steps for (a), $every_def for (b) and (c), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time)."
   echo "\"dump cost removed\" subtracts PySPH's mean Solver.dump_output time per dump written so far"
   echo "(our snapshot publishing costs < 0.01 % of a step). One thread each (OMP_NUM_THREADS=1, PySPH serial)."
   echo "c: PySPH's example sets c0 = 10 Vmax; ours is Morris's rule (sph.sound_speed absent)."
