@@ -2,3 +2,7 @@
 add_executable(sph_bench sph_bench.cpp)
 target_link_libraries(sph_bench PRIVATE sph solver_node_lib)
 target_compile_definitions(sph_bench PRIVATE SPHLCM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# machine_limits: clock and vector FMA / sqrt / division throughput of one core.
+add_executable(machine_limits machine_limits.cpp)
+target_link_libraries(machine_limits PRIVATE sph)

@@ -24,15 +24,31 @@
 
 #include <Eigen/Core>
 
-#include <functional>
 #include <memory>
+#include <type_traits>
 
 namespace sph {
+
+// A non-owning reference to a callable taking Particles&: what std::function
+// would be, without the heap allocation a capturing lambda costs it every
+// step. The callable must outlive the call it is passed to.
+class EvaluateRef {
+ public:
+  template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, EvaluateRef>>>
+  EvaluateRef(F&& f)  // NOLINT(google-explicit-constructor): passed as a lambda
+      : object_(const_cast<void*>(static_cast<const void*>(&f))),
+        call_([](void* o, Particles& p) { (*static_cast<std::remove_reference_t<F>*>(o))(p); }) {}
+  void operator()(Particles& p) const { call_(object_, p); }
+
+ private:
+  void* object_;
+  void (*call_)(void*, Particles&);
+};
 
 class Integrator {
  public:
   // `evaluate` refreshes the derived fields (ax, ay, drho, ...) from the state.
-  using Evaluate = std::function<void(Particles&)>;
+  using Evaluate = EvaluateRef;
   virtual ~Integrator() = default;
   // Advances by dt.
   virtual void step(Particles& particles, double dt, const Evaluate& evaluate) = 0;

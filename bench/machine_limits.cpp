@@ -1,0 +1,90 @@
+// What one core of this machine can do, for the performance estimate in
+// docs/performance.md: the clock (a chain of dependent integer adds, one a
+// cycle on every x86 core since the Pentium), and the throughput, in the
+// pair loops' own vector type (sph/simd.hpp), of fused multiply-adds, square
+// roots and divisions. Independent chains keep every pipeline busy, so each
+// figure is the limit that operation alone would set.
+//
+//   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
+#include "sph/simd.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using sph::simd::Vec;
+constexpr int kChains = 12;  // independent accumulators: more than latency x ports
+
+// Runs body(reps) with growing reps until it takes `budget` seconds; returns
+// operations per second, `ops_per_rep` operations a repetition.
+template <class F>
+double rate(double budget, double ops_per_rep, F&& body) {
+  for (long reps = 1 << 16;; reps *= 2) {
+    const auto t0 = Clock::now();
+    body(reps);
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (s >= budget) return ops_per_rep * reps / s;
+  }
+}
+
+// Keeps the compiler from folding a result away.
+template <class T>
+void keep(const T& v) {
+  asm volatile("" : : "g"(&v) : "memory");
+}
+
+// Eight dependent adds an iteration, so the loop's own counter and branch
+// (which run beside them) do not set the pace.
+double add_chain(long reps) {
+  long x = 0;
+  for (long i = 0; i < reps; ++i)
+    asm volatile(
+        "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"
+        "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0"
+        : "+r"(x));
+  return static_cast<double>(x);
+}
+
+template <class Op>
+void vector_chains(long reps, Op op) {
+  Vec acc[kChains];
+  for (int c = 0; c < kChains; ++c) acc[c] = 1.0 + 1e-3 * c;
+  const Vec a = 0.999999, b = 1e-7;
+  for (long i = 0; i < reps; ++i)
+    for (int c = 0; c < kChains; ++c) acc[c] = op(acc[c], a, b);
+  for (int c = 0; c < kChains; ++c) keep(acc[c]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double budget = 0.5;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) budget = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: machine_limits [--seconds S]\n");
+      return 2;
+    }
+  }
+  const int lanes = sph::simd::kLanes;
+  const double hz = rate(budget, 8, [](long r) { keep(add_chain(r)); });
+  const double fma = rate(budget, 2.0 * lanes * kChains, [](long r) {
+    vector_chains(r, [](Vec x, Vec a, Vec b) { return x * a + b; });
+  });
+  const double sqrt = rate(budget, 1.0 * lanes * kChains, [](long r) {
+    vector_chains(r, [](Vec x, Vec, Vec b) { return std::experimental::sqrt(x) + b; });
+  });
+  const double div = rate(budget, 1.0 * lanes * kChains, [](long r) {
+    vector_chains(r, [](Vec x, Vec a, Vec) { return a / x; });
+  });
+  std::printf("| quantity | one core | per cycle |\n|---|---|---|\n");
+  std::printf("| clock (dependent adds / s) | %.3g Hz | 1 |\n", hz);
+  std::printf("| fused multiply-add, %d doubles a vector | %.3g flop/s | %.2f flop |\n", lanes, fma, fma / hz);
+  std::printf("| square root (+ 1 add), %d doubles a vector | %.3g /s | %.2f |\n", lanes, sqrt, sqrt / hz);
+  std::printf("| division, %d doubles a vector | %.3g /s | %.2f |\n", lanes, div, div / hz);
+  return 0;
+}
