@@ -125,13 +125,23 @@ trap 'echo "vs_pysph.sh: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 trap 'exit 130' INT TERM
 cd "$work"
 start_all=$(date +%s)
-load_start=$(cut -d' ' -f1 /proc/loadavg)
+# How busy the CPUs are right now, in cores: the non-idle share of /proc/stat
+# ticks over 2 s, times the core count (the load average would still count
+# whatever ran in the minute before).
+cores_busy() {
+  local a b
+  read -r -a a < <(head -1 /proc/stat); sleep 2; read -r -a b < <(head -1 /proc/stat)
+  local total=0 idle=$(( (b[4] + b[5]) - (a[4] + a[5]) ))
+  for i in 1 2 3 4 5 6 7 8; do total=$(( total + b[i] - a[i] )); done
+  calc "round($(nproc) * ($total - $idle) / max($total, 1), 2)"
+}
 
 py() { "$python" "$helper" "$@"; }
 json() { "$python" -c 'import json,sys; d=json.load(open(sys.argv[1])); [d:=d[k] for k in sys.argv[2].split(".")]; print(d)' "$1" "$2"; }
 calc() { "$python" -c "import math; print($1)"; }
 fmt() { "$python" -c "import sys; print(format(float(sys.argv[1]), sys.argv[2]))" "$1" "$2"; }
 log_tail() { echo "--- last lines of $1:" >&2; tail -n 25 "$1" >&2 || true; }
+busy_start=$(cores_busy)
 
 # run_logged LOG cmd...: run with a timeout, fail with the log's tail on error.
 run_logged() {
@@ -402,10 +412,10 @@ if [[ $do_tts == 1 ]]; then
 fi
 
 # ------------------------------------------------------------------ report
-echo "# sphlcm vs PySPH $pysph_version ($(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ), load average $load_start at start, $(cut -d' ' -f1 /proc/loadavg) at end)"
+echo "# sphlcm vs PySPH $pysph_version ($(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ), $busy_start cores busy just before the runs)"
 echo
-if [[ $(calc "int($load_start > 0.5)") == 1 ]]; then
-  echo "**Warning: the machine was busy (load average $load_start before this script started): the timings,"
+if [[ $(calc "int($busy_start > 0.2)") == 1 ]]; then
+  echo "**Warning: the machine was busy ($busy_start cores busy before the runs started): the timings,"
   echo "above all the multi-thread ones (OpenMP threads wait on a core another job holds), are not reliable.**"
   echo
 fi
@@ -467,7 +477,7 @@ if [[ $do_tts == 1 ]]; then
   echo "of that SPH_STATE snapshot minus the step-0 snapshot's (recorded with lcm-logger; snapshots every"
   echo "$tts_every steps for (a), $every_def for (b) and (c), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time)."
   echo "\"dump cost removed\" subtracts PySPH's mean Solver.dump_output time per dump written so far"
-  echo "(our snapshot publishing costs < 0.01 % of a step). One thread each (OMP_NUM_THREADS=1, PySPH serial)."
+  echo "(ours keeps its publishing in its wall time: a few % of a step at this size and interval, see sph_bench). One thread each (OMP_NUM_THREADS=1, PySPH serial)."
   echo "c: PySPH's example sets c0 = 10 Vmax; ours is Morris's rule (sph.sound_speed absent)."
   echo
   echo "| run | numerics | particles | c | dt | steps to L2 < $threshold | t s | wall s | wall s, dump cost removed | L2 there | back above $threshold later? | L2 min / at t_end | whole run: steps in wall s |"
