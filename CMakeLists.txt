@@ -21,7 +21,10 @@ option(SPHLCM_NATIVE "compile for the building machine's instruction set (-march
 if(SPHLCM_NATIVE)
   # 256-bit vectors measured faster than 512-bit ones on this AMD EPYC (AVX-512
   # runs as two halves); masked vector epilogues for the short neighbour rows.
-  add_compile_options(-march=native -mprefer-vector-width=256 --param=vect-partial-vector-usage=2)
+  add_compile_options(-march=native --param=vect-partial-vector-usage=2)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+    add_compile_options(-mprefer-vector-width=256)  # an x86-only option
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -3,8 +3,9 @@
 // residual. The kernel, pressure-gradient formulation and wall treatment are
 // template parameters fixed once at setup (make_force_evaluator), so the pair
 // loop has no branch on any option. Each particle gathers from its neighbours
-// and writes only its own slots: OpenMP over particles, no atomics, and an
-// `omp simd` reduction over each row (fluid part, then boundary part).
+// and writes only its own slots: OpenMP over particles, no atomics, and a
+// sum over each row (fluid part, then boundary part) in blocks of four lanes
+// (sph/simd.hpp).
 #pragma once
 
 #include "sph/boundary.hpp"

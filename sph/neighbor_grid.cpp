@@ -169,6 +169,9 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     {
       size_t total = 0;
       for (auto& l : thread_lists_) total += l.list.size();
+      // An eighth of headroom, so a later build with a few more pairs
+      // does not reallocate (no allocation once sizes settle).
+      if (total + kOverrun > list_.capacity()) list_.reserve((total + kOverrun) * 9 / 8);
       list_.resize(total + kOverrun);
       std::fill(list_.end() - kOverrun, list_.end(), 0);
     }

@@ -127,9 +127,8 @@ class NeighborGrid {
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. Each thread
-  // fills its own block first. The list is 64-byte aligned so vectorised
-  // loops over a row split the same way in every process (bit-identical
-  // restarts).
+  // fills its own block first. 64-byte aligned: a cache line, an AVX-512
+  // vector.
   std::vector<size_t> list_start_, list_split_;
   std::vector<int, AlignedAllocator<int>> list_;
   struct ThreadScratch {

@@ -27,7 +27,7 @@ SPH_INLINE Vec gather(const double* x, const int* idx) {
 // the row); a no-op for full blocks.
 SPH_INLINE void zero_past(Vec& v, int valid) {
   if (valid >= kLanes) return;
-  static const Vec lane([](auto i) { return static_cast<double>(i); });
+  const Vec lane([](auto i) { return static_cast<double>(i); });  // folded to a constant
   stdx::where(lane >= static_cast<double>(valid), v) = 0.0;
 }
 

@@ -65,6 +65,7 @@ void Simulation::reorder_by_cell() {
   Particles& P = setup_.particles;
   reorder_.apply(P, *grid_);
   grid_->build(P.x, P.y, P.fluid);
+  ++reorders_;
 }
 
 void Simulation::advance() {

@@ -54,8 +54,9 @@ class Simulation {
   // True when the step just taken is a checkpoint step (output.checkpoint_every).
   bool at_checkpoint_step() const;
 
-  // Neighbour-list builds so far (tests).
+  // Neighbour-list builds so far, reorders by cell (each builds) so far (tests).
   long neighbor_list_builds() const { return grid_->builds(); }
+  long reorders() const { return reorders_; }
 
   Diagnostics diagnostics() const;
   // Channel cases: binned profile with the exact values at the current time.
@@ -76,6 +77,7 @@ class Simulation {
   std::optional<ChannelExact> exact_;
   double t_ = 0, last_dt_ = 0, max_accel_ = 0;
   long step_ = 0;
+  long reorders_ = 0;
 };
 
 }  // namespace sph

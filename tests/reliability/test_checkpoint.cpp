@@ -11,6 +11,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -42,6 +43,8 @@ struct Case {
   const char* file;
   std::vector<std::string> overrides;
 };
+// Names the ctest entries by the case, not by the struct's bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 sph::Config config_of(const Case& c) {
   return sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + c.file, c.overrides);
@@ -77,7 +80,10 @@ TEST_P(Resume, ResumedRunIsBitIdenticalToTheUninterruptedOne) {
   ASSERT_GE(steps, 2 * k + 1) << "the case must pass at least two checkpoints";
   EXPECT_EQ(full.checkpoints_written(), steps / k);
   EXPECT_EQ(full.checkpoint_failures(), 0);
-  EXPECT_GT(full.simulation().neighbor_list_builds(), 1 + steps / k)
+  // Builds besides the skin's own: the first (the setup's reorder, when on),
+  // one a checkpoint, one each later reorder.
+  const long forced = std::max(1L, full.simulation().reorders()) + steps / k;
+  EXPECT_GT(full.simulation().neighbor_list_builds(), forced)
       << "particles must cross the skin for the test to mean anything";
 
   // An interrupted run: stopped after its first checkpoint, as a kill would.
@@ -123,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         Case{"poiseuille", "poiseuille.yaml",
              {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.012",
-              "output.checkpoint_every=100", "sph.reorder_every=50"}},
+              "output.checkpoint_every=100"}},
         Case{"couette_continuity_morris", "couette.yaml",
              {"geometry.particles_across=10", "forcing.wall_velocity=1e-2", "time.t_end=0.015",
               "output.checkpoint_every=9", "sph.density=continuity", "sph.wall=morris", "sph.reorder_every=7",

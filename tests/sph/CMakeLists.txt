@@ -10,8 +10,5 @@ sphlcm_test(test_sph_validation SOURCES test_channel_validation.cpp test_lattice
 # with -march=native) trip a false -Wmaybe-uninitialized on their `__Y = __Y`
 # idiom in this file.
 set_source_files_properties(test_pair_terms.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-# Its own binary: it replaces the global operator new to count allocations.
+# Its own binary: it replaces glibc's allocation functions to count them.
 sphlcm_test(test_sph_no_allocation SOURCES test_no_allocation.cpp LIBS sph)
-# GCC sees the replaced operator new (malloc) inlined and the delete (free)
-# as a mismatched pair; they match by construction here.
-set_source_files_properties(test_no_allocation.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)

@@ -1,14 +1,20 @@
 // No heap allocation inside the step loop: once a run has taken its first
 // steps, advance() reuses every buffer, through list rebuilds and reorders
-// too. Counts calls of the global operator new (replaced in this test
-// binary only).
+// too. Counts every call of glibc's allocation functions (malloc, calloc,
+// realloc, aligned_alloc, posix_memalign, memalign: operator new, Eigen and
+// the aligned neighbour list all end in one of them), replaced in this test
+// binary only and forwarded to glibc's own. Runs on two threads: on one,
+// libgomp itself allocates a small team record for every parallel region
+// (its own pooling starts at two threads), which is not the solver's.
 #include "sph/simulation.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cerrno>
+#include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,13 +22,40 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
-void* operator new(std::size_t n) {
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* __libc_memalign(size_t, size_t);
+
+void* malloc(size_t n) {
   ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(size_t n, size_t size) {
+  ++allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t n) {
+  ++allocations;
+  return __libc_realloc(p, n);
+}
+void* memalign(size_t alignment, size_t n) {
+  ++allocations;
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(size_t alignment, size_t n) {
+  ++allocations;
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, size_t alignment, size_t n) {
+  ++allocations;
+  void* p = __libc_memalign(alignment, n);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
 
 namespace {
 
@@ -30,11 +63,16 @@ struct Case {
   const char* file;
   std::vector<std::string> overrides;
 };
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.file;
+  for (const auto& o : c.overrides) *os << "," << o;
+}
 
 class NoAllocation : public testing::TestWithParam<Case> {};
 
 TEST_P(NoAllocation, StepsAllocateNothingOnceWarm) {
   const Case& c = GetParam();
+  omp_set_num_threads(2);
   std::vector<std::string> overrides = c.overrides;
   overrides.push_back("sph.reorder_every=5");
   overrides.push_back("time.t_end=1e9");
@@ -45,7 +83,10 @@ TEST_P(NoAllocation, StepsAllocateNothingOnceWarm) {
   const long before = allocations.load();
   for (int i = 0; i < 20; ++i) sim.advance();
   EXPECT_EQ(allocations.load() - before, 0);
-  EXPECT_GE(sim.neighbor_list_builds() - builds, 4) << "the counted steps must rebuild the lists";
+  // The counted steps must include list rebuilds and reorders, the steps
+  // most likely to allocate.
+  EXPECT_GE(sim.neighbor_list_builds() - builds, 4);
+  EXPECT_GE(sim.reorders(), 5);
 }
 
 INSTANTIATE_TEST_SUITE_P(
