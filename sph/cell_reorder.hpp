@@ -4,7 +4,8 @@
 // consecutive indices (its row of cells and the rows either side), so the
 // gathers hit cache lines the previous particle already loaded. The order a
 // case is built in (rows of particles) is nearly as good until the flow
-// mixes the particles; reordering every few hundred steps keeps it so.
+// mixes the particles; reordering every sph.reorder_every steps (1000 by
+// default) keeps it so.
 #pragma once
 
 #include "sph/neighbor_grid.hpp"

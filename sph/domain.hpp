@@ -29,6 +29,18 @@ struct Box {
     if (periodic_x) x -= lx() * std::floor((x - x0) / lx());
     if (periodic_y) y -= ly() * std::floor((y - y0) / ly());
   }
+  // The same for n positions that each left the box by less than its length
+  // (any time step does less): one length either way, no division, in a
+  // loop the compiler vectorises.
+  void wrap(double* x, double* y, long n) const {
+    if (periodic_x) wrap_axis(x, n, x0, x1);
+    if (periodic_y) wrap_axis(y, n, y0, y1);
+  }
+  static void wrap_axis(double* c, long n, double lo, double hi) {
+    const double length = hi - lo;
+    for (long i = 0; i < n; ++i)
+      c[i] += length * (static_cast<double>(c[i] < lo) - static_cast<double>(c[i] >= hi));
+  }
 };
 
 // The minimum image without branches, for vectorised pair loops:

@@ -3,21 +3,8 @@
 namespace sph {
 
 namespace {
-// Moves coordinates back into [lo, lo + length) (Box::wrap, one axis) in a
-// loop the compiler vectorises: no particle moves a box length in a step,
-// so one length either way is enough, and no division is needed.
-void wrap_axis(Eigen::ArrayXd& c, double lo, double length) {
-  double* p = c.data();
-  const double hi = lo + length;
-  for (Eigen::Index i = 0; i < c.size(); ++i)
-    p[i] += length * (static_cast<double>(p[i] < lo) - static_cast<double>(p[i] >= hi));
-}
-
 // Moves positions back into the box along periodic directions.
-void wrap(const Box& box, Particles& P) {
-  if (box.periodic_x) wrap_axis(P.x, box.x0, box.lx());
-  if (box.periodic_y) wrap_axis(P.y, box.y0, box.ly());
-}
+void wrap(const Box& box, Particles& P) { box.wrap(P.x.data(), P.y.data(), P.size()); }
 }  // namespace
 
 void ModifiedEuler::save(const Particles& P) {

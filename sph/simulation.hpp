@@ -46,8 +46,8 @@ class Simulation {
   // acceleration of the last evaluation (it sets the next step). Rebuilds
   // the neighbour lists, as the step that wrote the checkpoint did (see
   // advance()), and evaluates once to refresh the derived fields, so the run
-  // continues bit for bit. Throws std::invalid_argument if
-  // the sizes do not match the case.
+  // continues bit for bit. Throws std::invalid_argument if the sizes do not
+  // match the case.
   void restore(long step, double t, double last_dt, double max_acceleration, const Eigen::ArrayXd& x,
                const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
                const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m);

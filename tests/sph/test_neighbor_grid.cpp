@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <vector>
 
 namespace {
 
@@ -81,4 +82,28 @@ TEST(NeighborGrid, RejectsPeriodicBoxShorterThanThreeSupports) {
   EXPECT_THROW(sph::NeighborGrid(box, 0.4), std::invalid_argument);
 }
 
+}  // namespace
+
+namespace {
+// The array wrap (one box length either way, no division) agrees with the
+// scalar floor-based one for positions less than a length outside the box.
+TEST(Box, ArrayWrapMatchesScalarWrapWithinOneLength) {
+  sph::Box box;
+  box.x0 = -1; box.x1 = 2.3; box.y0 = 0.5; box.y1 = 2.0;
+  box.periodic_x = box.periodic_y = true;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(box.x0 - 0.99 * box.lx(), box.x1 + 0.99 * box.lx()),
+      uy(box.y0 - 0.99 * box.ly(), box.y1 + 0.99 * box.ly());
+  const int n = 1000;
+  std::vector<double> x(n), y(n), xs(n), ys(n);
+  for (int i = 0; i < n; ++i) { xs[i] = x[i] = ux(rng); ys[i] = y[i] = uy(rng); }
+  x[0] = xs[0] = box.x1;  // the upper edge belongs to the next image
+  box.wrap(x.data(), y.data(), n);
+  for (int i = 0; i < n; ++i) {
+    box.wrap(xs[i], ys[i]);
+    EXPECT_NEAR(x[i], xs[i], 1e-12) << i;
+    EXPECT_NEAR(y[i], ys[i], 1e-12) << i;
+    EXPECT_TRUE(x[i] >= box.x0 && x[i] < box.x1 && y[i] >= box.y0 && y[i] < box.y1) << i;
+  }
+}
 }  // namespace
