@@ -9,11 +9,22 @@ if(NOT SPHLCM_CLANGXX)
 endif()
 
 set(fuzzer ${CMAKE_BINARY_DIR}/bin/fuzz_decode)
+# The case units the config links (sph/CMakeLists.txt's sph_config) need Eigen's headers.
+get_target_property(SPHLCM_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_decode.cpp
   ${CMAKE_SOURCE_DIR}/node/safe_decode.cpp
   ${CMAKE_SOURCE_DIR}/node/snapshot_assembler.cpp
   ${CMAKE_SOURCE_DIR}/sph/config.cpp
+  ${CMAKE_SOURCE_DIR}/sph/exact.cpp
+  ${CMAKE_SOURCE_DIR}/sph/profile.cpp
+  ${CMAKE_SOURCE_DIR}/sph/lattice_flow.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/registry.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/channel.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/poiseuille.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/couette.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/cylinder_lattice.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/taylor_green.cpp
   ${CMAKE_SOURCE_DIR}/schema/config_error.cpp
   ${CMAKE_SOURCE_DIR}/schema/strict_yaml.cpp
   ${CMAKE_SOURCE_DIR}/schema/fields.cpp
@@ -24,7 +35,7 @@ add_custom_command(
   COMMAND ${SPHLCM_CLANGXX} -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           -std=c++17 -O1 -g
           -I${CMAKE_SOURCE_DIR} -I${CMAKE_BINARY_DIR}/generated/lcmtypes -I${CMAKE_BINARY_DIR}/generated
-          -I${LCM_INCLUDE_DIR}
+          -I${LCM_INCLUDE_DIR} -I${SPHLCM_EIGEN_INCLUDE}
           ${fuzz_sources} -lyaml-cpp ${LCM_LIBRARY} -o ${fuzzer}
   DEPENDS ${fuzz_sources} ${CMAKE_SOURCE_DIR}/node/safe_decode.hpp ${CMAKE_SOURCE_DIR}/sph/config.hpp
           ${CMAKE_SOURCE_DIR}/schema/fields.hpp ${CMAKE_SOURCE_DIR}/schema/strict_yaml.hpp sphlcm_lcmtypes_gen

@@ -78,8 +78,7 @@ MonitorNode::Run::Run(int64_t id_, sph::Config config_, int particles_, size_t m
     : id(id_),
       config(std::move(config_)),
       particles(particles_),
-      exact(sph::ChannelExact::for_config(config)),
-      binning(sph::channel_binning(config)),
+      unit(sph::case_of(config)),
       assembler(assembler_limits(particles_, max_pending)) {}
 
 MonitorNode::MonitorNode(MonitorOptions options)
@@ -266,15 +265,25 @@ void MonitorNode::analyse(const node::Snapshot& snap) {
     s.residual_mean = diagnostics_->residual_mean;
     s.residual_max = diagnostics_->residual_max;
   }
-  if (run_->exact) {
-    const sph::ProfileBinning& b = run_->binning;
-    sph::Profile p = sph::bin_profile(static_cast<int>(snap.size()), snap.y.data(), snap.u.data(), snap.kind.data(),
-                                      b.lo, b.hi, b.bins);
-    sph::apply_exact(p, *run_->exact, snap.t);
-    const sph::ProfileErrors e = sph::profile_errors(p);
+  sph::FieldView field;
+  field.n = static_cast<int>(snap.size());
+  field.x = snap.x.data();
+  field.y = snap.y.data();
+  field.u = snap.u.data();
+  field.v = snap.v.data();
+  field.rho = snap.rho.data();
+  field.p = snap.p.data();
+  field.kind = snap.kind.data();
+  sph::Measures measures = run_->unit.measure(c, field, snap.t);
+  if (measures.profile && measures.has_exact) {
+    const sph::ProfileErrors e = sph::profile_errors(*measures.profile);
     s.l2_rel = e.l2_rel;
     s.linf_rel = e.linf_rel;
-    profile_ = std::move(p);
+    profile_ = std::move(measures.profile);
+  }
+  if (!measures.scalars.empty()) {
+    run_->history.add(snap.t, measures.scalars);
+    scalars_ = std::move(measures.scalars);
   }
   series_.push_back(s);
   ++counters_.snapshots_complete;
@@ -292,7 +301,7 @@ void MonitorNode::publish_result(const ErrorSample& s) {
   result_.run_id = run_->id;
   result_.step = s.step;
   result_.t = s.t;
-  if (run_->exact && profile_) {
+  if (profile_) {
     result_.y = profile_->y;
     result_.u_sph = profile_->u;
     result_.u_exact = profile_->u_exact;
@@ -446,11 +455,16 @@ nlohmann::json MonitorNode::summary() const {
     const ErrorSample& s = series_.back();
     j["steps"] = s.step;
     j["t"] = s.t;
-    if (run_->exact) {  // as in the solver's summary: absent without an exact solution
+    if (profile_) {  // as in the solver's summary: absent without an exact solution
       j["l2_rel"] = number(s.l2_rel);
       j["linf_rel"] = number(s.linf_rel);
     }
     j["max_density_variation"] = number(s.max_density_variation);
+    // The case's own measures of the last snapshot and of the run (sph/case.hpp).
+    for (const auto& [name, value] : scalars_) j[name] = number(value);
+    sph::Scalars run_scalars;
+    if (!scalars_.empty()) run_->unit.summarise(run_->config, run_->history, run_scalars);
+    for (const auto& [name, value] : run_scalars) j[name] = number(value);
   }
   if (!lattice_.empty()) {
     const LatticeSample& l = lattice_.back();

@@ -8,7 +8,7 @@
 #include "node/runtime.hpp"
 #include "node/snapshot_assembler.hpp"
 #include "sph/config.hpp"
-#include "sph/exact.hpp"
+#include "sph/case.hpp"
 #include "sph/profile.hpp"
 
 #include <sphlcm/diagnostics_t.hpp>
@@ -112,7 +112,7 @@ class MonitorNode {
   const sph::Config* config() const { return run_ ? &run_->config : nullptr; }
   const std::vector<ErrorSample>& series() const { return series_; }
   const std::vector<LatticeSample>& lattice_series() const { return lattice_; }
-  // Binned profile of the last analysed snapshot (channel cases).
+  // Binned profile of the last analysed snapshot (cases with an exact solution).
   const std::optional<sph::Profile>& last_profile() const { return profile_; }
   const std::optional<sphlcm::diagnostics_t>& last_diagnostics() const { return diagnostics_; }
   const Counters& counters() const { return counters_; }
@@ -125,8 +125,8 @@ class MonitorNode {
     int64_t id;
     sph::Config config;
     int particles;
-    std::optional<sph::ChannelExact> exact;
-    sph::ProfileBinning binning;
+    const sph::Case& unit;
+    sph::History history;  // the case's scalars at each analysed snapshot
     node::SnapshotAssembler assembler;
   };
   using Clock = std::chrono::steady_clock;
@@ -159,7 +159,8 @@ class MonitorNode {
   std::optional<Run> run_;
   std::vector<ErrorSample> series_;
   std::vector<LatticeSample> lattice_;
-  std::optional<sph::Profile> profile_;
+  std::optional<sph::Profile> profile_;  // with exact values; absent for cases without
+  sph::Scalars scalars_;                 // the case's scalars of the last snapshot
   std::optional<sphlcm::diagnostics_t> diagnostics_;
   Counters counters_;
   bool final_analysed_ = false;

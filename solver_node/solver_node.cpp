@@ -171,7 +171,9 @@ void SolverNode::publish_diagnostics(const sph::Diagnostics& d) {
   m.residual_max = d.residual_max;
   m.wall_time_per_step = step_wall_;
   m.particle_steps_per_s = particle_steps_per_s_;
+  history_.add(sim_.time(), sim_.measure().scalars);
   // Lattice quantities go first: a step's diagnostics message is its last.
+  // (lattice_flow_t predates the case unit; other cases publish no extra message.)
   if (sim_.config().case_kind == sph::CaseKind::CylinderLattice) publish_lattice_flow();
   runtime_.lcm().publish(runtime_.channel(node::channel::kDiagnostics), &m);
 }
@@ -251,18 +253,13 @@ nlohmann::json SolverNode::summary(const std::string& status) const {
     j["checkpoints_written"] = checkpoints_written_;
     j["checkpoint_failures"] = checkpoint_failures_;
   }
-  if (c.case_kind == sph::CaseKind::CylinderLattice) {
-    const sph::LatticeFlow f = sph::lattice_flow(sim_.particles(), c);
-    j["superficial_velocity"] = f.superficial_velocity;
-    j["mean_fluid_velocity"] = f.mean_fluid_velocity;
-    j["drag_per_length"] = f.drag_per_length;
-    j["body_force_per_length"] = f.body_force_per_length;
-    j["permeability"] = f.permeability;
-    j["drag_coefficient_K"] = f.drag_coefficient;
-    j["steady_state_change"] = steady_.relative_change();
-  }
-  if (auto profile = sim_.profile()) {
-    const auto e = sph::profile_errors(*profile);
+  const sph::Measures measures = sim_.measure();
+  for (const auto& [name, value] : measures.scalars) j[name] = value;
+  sph::Scalars run_scalars;
+  sim_.case_unit().summarise(c, history_, run_scalars);
+  for (const auto& [name, value] : run_scalars) j[name] = value;
+  if (measures.profile && measures.has_exact) {
+    const auto e = sph::profile_errors(*measures.profile);
     j["l2_rel"] = e.l2_rel;
     j["linf_rel"] = e.linf_rel;
     j["profile_bins"] = e.bins;
@@ -277,7 +274,7 @@ void SolverNode::write_summary(const std::string& status) const {
 
 void SolverNode::write_profile() const {
   if (options_.profile_csv.empty()) return;
-  const auto profile = sim_.profile();
+  const auto profile = sim_.measure().profile;
   if (!profile) return;
   std::ostringstream out;
   out.precision(17);

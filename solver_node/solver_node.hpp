@@ -80,7 +80,8 @@ class SolverNode {
   double step_wall_ = 0, particle_steps_per_s_ = 0;
   sphlcm::state_chunk_t chunk_;  // reused: no allocation per snapshot
   long checkpoints_written_ = 0, checkpoint_failures_ = 0;
-  sph::SteadyStateIndicator steady_;  // superficial velocity history (lattice)
+  sph::SteadyStateIndicator steady_;  // superficial velocity history (lattice_flow_t)
+  sph::History history_;               // the case's scalars at each diagnostics step
 };
 
 }  // namespace solver

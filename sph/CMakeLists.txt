@@ -1,11 +1,14 @@
-# The case-file schema alone (no physics): what the launcher needs to check a
-# run's config and name its folder.
-add_library(sph_config config.cpp)
+# The case-file schema and the case units (checks, set-up, exact solutions,
+# measures; sph/case.hpp), without the force loop: what the launcher and the
+# logger need to check a run's config, and what the monitor measures with.
+add_library(sph_config
+  config.cpp exact.cpp profile.cpp lattice_flow.cpp
+  cases/registry.cpp cases/channel.cpp cases/poiseuille.cpp cases/couette.cpp
+  cases/cylinder_lattice.cpp cases/taylor_green.cpp)
 target_include_directories(sph_config PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sph_config PUBLIC sphlcm_schema)
+target_link_libraries(sph_config PUBLIC sphlcm_schema Eigen3::Eigen)
 
 add_library(sph
-  neighbor_grid.cpp cell_reorder.cpp forces.cpp exact.cpp profile.cpp
-  cases.cpp diagnostics.cpp integrator.cpp simulation.cpp lattice_flow.cpp)
+  neighbor_grid.cpp cell_reorder.cpp forces.cpp diagnostics.cpp integrator.cpp simulation.cpp)
 target_include_directories(sph PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sph PUBLIC sph_config Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX)

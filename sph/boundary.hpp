@@ -1,23 +1,7 @@
-// Solid boundaries (flat walls and cylinders) and the two wall treatments.
-//
-// Boundary particles fill each solid to the kernel depth. They enter the
-// density and pressure sums; the treatments differ in what velocity and
-// pressure the fluid sees:
-//
-// MorrisWall (Morris, Fox & Zhu 1997, sec. 2.6; docs/physics.md eqs. (22)-(23)):
-// in the viscous term only,
-//   a boundary particle B seen from fluid particle a uses
-//     v_aB = beta (v_a - v_wall),  beta = min(beta_max, 1 + d_B / d_a),
-//   d_a, d_B the normal distances of a and B to the solid's tangent plane at
-//   the point nearest to a. Boundary density stays at rho0.
-//
-// AdamiWall (Adami, Hu & Adams 2012, docs/references.md; docs/physics.md
-// eqs. (24)-(26)):
-//   each boundary particle w takes from its fluid neighbours f
-//     v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf            (viscous term)
-//     p_w = (sum_f p_f W_wf + (g - a_wall) . sum_f rho_f r_wf W_wf) / sum_f W_wf
-//     rho_w = EOS^-1(p_w),
-//   g the body force per unit mass, r_wf = r_w - r_f.
+// Solid boundaries: flat walls and cylinders. Boundary particles fill each
+// solid to the kernel depth and enter the density and pressure sums; what
+// velocity and pressure the fluid sees of them is the wall treatment's
+// (sph/walls/: Morris, Adami).
 #pragma once
 
 #include "sph/domain.hpp"
@@ -55,14 +39,6 @@ struct Solid {
     const double along = (ox - dx) * ux + (oy - dy) * uy;
     db = (shape == Shape::Circle ? radius : 0.0) - along;
   }
-};
-
-struct MorrisWall {
-  static constexpr const char* kName = "morris";
-};
-
-struct AdamiWall {
-  static constexpr const char* kName = "adami";
 };
 
 }  // namespace sph

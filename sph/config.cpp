@@ -1,5 +1,7 @@
 #include "sph/config.hpp"
 
+#include "sph/case.hpp"
+
 #include "schema/limits.hpp"
 #include "schema/overrides.hpp"
 #include "schema/strict_yaml.hpp"
@@ -16,8 +18,6 @@ using namespace sph;
     return names;                                                           \
   }
 
-SPH_ENUM_NAMES(CaseKind, {"poiseuille", CaseKind::Poiseuille}, {"couette", CaseKind::Couette},
-               {"cylinder_lattice", CaseKind::CylinderLattice})
 SPH_ENUM_NAMES(PressureGradientKind, {"symmetric", PressureGradientKind::Symmetric},
                {"asymmetric", PressureGradientKind::Asymmetric},
                {"difference", PressureGradientKind::Difference})
@@ -29,6 +29,8 @@ SPH_ENUM_NAMES(LatticeKind, {"square", LatticeKind::Square}, {"hexagonal", Latti
 SPH_ENUM_NAMES(EosKind, {"absolute", EosKind::Absolute}, {"relative", EosKind::Relative})
 SPH_ENUM_NAMES(IntegratorKind, {"midpoint", IntegratorKind::Midpoint},
                {"leapfrog", IntegratorKind::Leapfrog})
+SPH_ENUM_NAMES(RegularisationKind, {"none", RegularisationKind::None},
+               {"shifting", RegularisationKind::Shifting})
 #undef SPH_ENUM_NAMES
 }  // namespace schema
 
@@ -38,22 +40,7 @@ namespace {
 
 // Cross-field checks that a single field's range cannot express.
 void validate(const Config& c, const schema::YamlReader& r) {
-  if (c.case_kind == CaseKind::CylinderLattice && 2.0 * c.geometry.radius >= c.geometry.cell)
-    r.fail("geometry.radius", "the cylinder (diameter " + std::to_string(2 * c.geometry.radius) +
-                                  " m) does not fit its cell of side " +
-                                  std::to_string(c.geometry.cell) + " m");
-  if (c.geometry.spacing) {
-    const double n = c.geometry.cell / *c.geometry.spacing;
-    if (c.case_kind != CaseKind::CylinderLattice)
-      r.fail("geometry.spacing", "only cylinder_lattice takes a spacing; channels use particles_across");
-    if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 4)
-      r.fail("geometry.spacing", "expected a whole fraction (>= 4 per side) of geometry.cell = " +
-                                     std::to_string(c.geometry.cell) + " m");
-  }
-  if (c.case_kind == CaseKind::Couette && c.forcing.wall_velocity == 0.0)
-    r.fail("forcing.wall_velocity", "couette needs a non-zero wall velocity");
-  if (c.case_kind != CaseKind::Couette && c.forcing.body_force == 0.0)
-    r.fail("forcing.body_force", std::string(to_string(c.case_kind)) + " needs a non-zero body force");
+  case_of(c).check(c, [&](const std::string& key, const std::string& what) { r.fail(key, what); });
   if (velocity_scale(c) <= 0.0 && !c.sph.sound_speed)
     r.fail("sph.sound_speed", "cannot apply Morris's rule with a zero velocity scale; set it");
   const double particles = estimated_particles(c), most = schema::max_particles();
@@ -109,34 +96,9 @@ std::string Config::to_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
-double velocity_scale(const Config& c) {
-  switch (c.case_kind) {
-    case CaseKind::Poiseuille:
-      return std::abs(c.forcing.body_force) * c.geometry.width * c.geometry.width / (8.0 * c.fluid.nu);
-    case CaseKind::Couette:
-      return std::abs(c.forcing.wall_velocity);
-    case CaseKind::CylinderLattice: {
-      // Poiseuille peak through the gap between neighbouring cylinders.
-      const double gap = c.geometry.cell - 2.0 * c.geometry.radius;
-      return std::abs(c.forcing.body_force) * gap * gap / (8.0 * c.fluid.nu);
-    }
-  }
-  return 0.0;
-}
-
-double estimated_particles(const Config& c) {
-  const double across = c.geometry.spacing ? c.geometry.cell / *c.geometry.spacing : c.geometry.particles_across;
-  if (c.case_kind == CaseKind::CylinderLattice) return across * across;
-  // Channel: the x period and the wall depth scale with the kernel support
-  // (at most 3 h, sph/kernel.hpp); sph/cases.cpp builds no more than this.
-  const double support_rows = std::ceil(3.0 * c.sph.h_over_dx * 2.0 / std::sqrt(3.0));
-  const double along = std::max<double>(c.geometry.particles_along, 3.0 * support_rows + 2.0);
-  return along * (across + 2.0 * support_rows);
-}
-
-double length_scale(const Config& c) {
-  return c.case_kind == CaseKind::CylinderLattice ? c.geometry.radius : c.geometry.width;
-}
+double velocity_scale(const Config& c) { return case_of(c).velocity_scale(c); }
+double length_scale(const Config& c) { return case_of(c).length_scale(c); }
+double estimated_particles(const Config& c) { return case_of(c).estimated_particles(c); }
 
 double morris_sound_speed(const Config& c) {
   const double v0 = velocity_scale(c), l0 = length_scale(c), delta = c.sph.density_variation;

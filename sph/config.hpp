@@ -23,7 +23,10 @@ using schema::to_string;
 // 1e-300, time.t_end = 1e300) would run for ever instead of failing.
 inline constexpr double kMaxSteps = 1e9;
 
-enum class CaseKind { Poiseuille, Couette, CylinderLattice };
+// The flows a case file may name; each is one unit (sph/case.hpp), its name
+// and accessor one row of sph/cases/registry.cpp.
+enum class CaseKind { Poiseuille, Couette, CylinderLattice, TaylorGreen };
+inline constexpr size_t kCaseKinds = 4;
 enum class PressureGradientKind { Symmetric, Asymmetric, Difference };
 enum class KernelKind { Quintic, WendlandC2 };
 enum class DensityMethod { Summation, Continuity };
@@ -31,6 +34,7 @@ enum class WallKind { Morris, Adami };
 enum class LatticeKind { Square, Hexagonal };
 enum class EosKind { Absolute, Relative };
 enum class IntegratorKind { Midpoint, Leapfrog };
+enum class RegularisationKind { None, Shifting };
 
 }  // namespace sph
 
@@ -58,6 +62,9 @@ template <> struct EnumNames<sph::EosKind> {
 };
 template <> struct EnumNames<sph::IntegratorKind> {
   static const std::vector<std::pair<const char*, sph::IntegratorKind>>& list();
+};
+template <> struct EnumNames<sph::RegularisationKind> {
+  static const std::vector<std::pair<const char*, sph::RegularisationKind>>& list();
 };
 
 }  // namespace schema
@@ -102,6 +109,18 @@ struct ForcingConfig {
   }
 };
 
+// The initial state of cases that start in motion (taylor_green).
+struct InitialConfig {
+  double velocity = 1.0;      // velocity amplitude U [m/s]
+  double perturbation = 0.0;  // random displacement of each particle, up to this fraction of dx [-]
+  int seed = 1;               // seed of that displacement [-]
+  template <class V> void visit(V& v) {
+    v.field("velocity", velocity);
+    v.field("perturbation", perturbation, between(0.0, 0.5));
+    v.field("seed", seed, non_negative());
+  }
+};
+
 struct SphConfig {
   PressureGradientKind pressure_gradient = PressureGradientKind::Asymmetric;
   std::optional<double> sound_speed;  // c [m/s]; absent: Morris's rule
@@ -116,6 +135,9 @@ struct SphConfig {
   EosKind eos = EosKind::Absolute;    // absolute: p = c^2 rho; relative: c^2 (rho - rho0) + p_b
   double background_pressure = 0.0;   // p_b of the relative EOS [Pa]
   int reorder_every = 1000;           // sort fluid particles by cell every N steps; 0 = never [-]
+  // none, or shifting: particles move down the concentration gradient (sph/shifting.hpp)
+  RegularisationKind regularisation = RegularisationKind::None;
+  double shifting_coefficient = 2.0;  // A in D = A h |v| dt [-]
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);
     v.field("sound_speed", sound_speed, positive());
@@ -130,6 +152,8 @@ struct SphConfig {
     v.choice("eos", eos);
     v.field("background_pressure", background_pressure, non_negative());
     v.field("reorder_every", reorder_every, non_negative());
+    v.choice("regularisation", regularisation);
+    v.field("shifting_coefficient", shifting_coefficient, between(0.0, 100.0));
   }
 };
 
@@ -175,6 +199,7 @@ struct Config {
   FluidConfig fluid;
   GeometryConfig geometry;
   ForcingConfig forcing;
+  InitialConfig initial;
   SphConfig sph;
   TimeConfig time;
   OutputConfig output;
@@ -185,6 +210,7 @@ struct Config {
     v.section("fluid", fluid);
     v.section("geometry", geometry);
     v.section("forcing", forcing);
+    v.section("initial", initial);
     v.section("sph", sph);
     v.section("time", time);
     v.section("output", output);
@@ -207,13 +233,13 @@ struct Config {
   double resolved_sound_speed() const;
 };
 
+// The case's velocity scale V0 [m/s] and length scale L0 [m] (sph/case.hpp).
 // Morris, Fox & Zhu (1997) rule: c^2 = max(V0^2/delta, nu V0/(L0 delta), F L0/delta),
 // with V0 and L0 the case's velocity and length scales (docs/physics.md eqs. (20)-(21)).
 double morris_sound_speed(const Config& config);
 // Particles (fluid and boundary) the geometry makes, estimated from above
 // without building it; validation bounds it by schema::max_particles().
 double estimated_particles(const Config& config);
-// The case's velocity scale V0 [m/s] and length scale L0 [m].
 double velocity_scale(const Config& config);
 double length_scale(const Config& config);
 

@@ -32,19 +32,4 @@ double couette_velocity(double y, double t, double V0, double nu, double L) {
   return V0 * y / L + sum;
 }
 
-std::optional<ChannelExact> ChannelExact::for_config(const Config& c) {
-  if (c.case_kind == CaseKind::CylinderLattice) return std::nullopt;
-  ChannelExact e;
-  e.kind_ = c.case_kind;
-  e.drive_ = c.case_kind == CaseKind::Poiseuille ? c.forcing.body_force : c.forcing.wall_velocity;
-  e.nu_ = c.fluid.nu;
-  e.width_ = c.geometry.width;
-  return e;
-}
-
-double ChannelExact::operator()(double y, double t) const {
-  return kind_ == CaseKind::Poiseuille ? poiseuille_velocity(y, t, drive_, nu_, width_)
-                                       : couette_velocity(y, t, drive_, nu_, width_);
-}
-
 }  // namespace sph

@@ -3,9 +3,6 @@
 // Fourier series summed until the terms fall below round-off.
 #pragma once
 
-#include "sph/config.hpp"
-
-#include <optional>
 
 namespace sph {
 
@@ -19,18 +16,5 @@ double poiseuille_velocity(double y, double t, double F, double nu, double L);
 //   u = V0 y / L + sum_{n>=1} (2 V0 / (n pi)) (-1)^n sin(n pi y / L)
 //         exp(-n^2 pi^2 nu t / L^2)
 double couette_velocity(double y, double t, double V0, double nu, double L);
-
-// The exact u(y, t) of a channel case, with its parameters bound.
-class ChannelExact {
- public:
-  // nullopt for cases without an exact solution.
-  static std::optional<ChannelExact> for_config(const Config& config);
-  double operator()(double y, double t) const;
-  double width() const { return width_; }
-
- private:
-  CaseKind kind_ = CaseKind::Poiseuille;
-  double drive_ = 0, nu_ = 0, width_ = 0;
-};
 
 }  // namespace sph

@@ -3,6 +3,8 @@
 #include "sph/kernel.hpp"
 #include "sph/pressure_gradient.hpp"
 #include "sph/viscosity.hpp"
+#include "sph/walls/adami_wall.hpp"
+#include "sph/walls/morris_wall.hpp"
 
 #include <cmath>
 
@@ -71,59 +73,20 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
-  // Boundary pressure, density and (Adami) ghost velocity, then the
-  // boundary particles' pair-loop terms.
+  // Boundary pressure, density and seen velocity (the wall treatment's
+  // update hook), then the boundary particles' pair-loop terms.
   void update_boundary(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
-    if constexpr (std::is_same_v<Wall, MorrisWall>) {
+    const WallContext<Kernel> ctx = context();
 #pragma omp parallel for schedule(static)
-      for (int w = nf; w < n; ++w) {
-        P.p[w] = prm_.eos.pressure(P.rho[w]);
-        set_particle_terms(P, w, P.u[w], P.v[w]);  // velocity unused: Morris's beta replaces it
-      }
-    } else {
-      const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
-      const double *p = P.p.data(), *rho = P.rho.data();
-#pragma omp parallel for schedule(static)
-      for (int w = nf; w < n; ++w) {
-        const NeighborGrid::Row row = grid.row(w);  // fluid neighbours only
-        const int* nb = row.begin;
-        const int count = static_cast<int>(row.end - row.begin);
-        const double xw = x[w], yw = y[w];
-        Vec sw = 0.0, su = 0.0, sv = 0.0, sp = 0.0, srx = 0.0, sry = 0.0;
-        for (int k = 0; k < count; k += kLanes) {
-          const int* idx = nb + k;
-          Vec dx = xw - gather(x, idx), dy = yw - gather(y, idx);  // r_w - r_f
-          image_.apply(dx, dy);
-          Vec wf = k_.w(sqrt(dx * dx + dy * dy));
-          zero_past(wf, count - k);
-          const Vec rho_wf = gather(rho, idx) * wf;
-          sw += wf;
-          su += gather(u, idx) * wf;
-          sv += gather(v, idx) * wf;
-          sp += gather(p, idx) * wf;
-          srx += rho_wf * dx;
-          sry += rho_wf * dy;
-        }
-        const Solid& s = solids_[P.solid[w - nf]];
-        const double w_sum = reduce(sw);
-        if (w_sum > 0) {
-          // Solids move at constant velocity here, so a_wall = 0.
-          const double pw = (reduce(sp) + prm_.gx * reduce(srx) + prm_.gy * reduce(sry)) / w_sum;
-          P.p[w] = pw;
-          P.rho[w] = prm_.eos.density(pw);
-          P.wall_u[w - nf] = 2.0 * s.vx - reduce(su) / w_sum;
-          P.wall_v[w - nf] = 2.0 * s.vy - reduce(sv) / w_sum;
-        } else {
-          P.rho[w] = prm_.rho0;
-          P.p[w] = prm_.eos.pressure(prm_.rho0);
-          P.wall_u[w - nf] = s.vx;
-          P.wall_v[w - nf] = s.vy;
-        }
-        set_particle_terms(P, w, P.wall_u[w - nf], P.wall_v[w - nf]);
-      }
+    for (int w = nf; w < n; ++w) {
+      double seen_u, seen_v;
+      Wall::update(ctx, P, grid, w, seen_u, seen_v);
+      set_particle_terms(P, w, seen_u, seen_v);
     }
   }
+
+  WallContext<Kernel> context() const { return {k_, prm_, box_, image_, solids_}; }
 
   // Per-particle values the pair loop reads: 1/rho, the formulation's
   // pressure term, and the velocity the particle shows in the viscous term
@@ -176,23 +139,11 @@ class PairLoop final : public ForceEvaluator {
     return {reduce(ax), reduce(ay), reduce(drho), reduce(bx), reduce(by)};
   }
 
-  // Morris's artificial wall velocity difference v_aB = beta (v_a - v_wall),
-  // beta = min(beta_max, 1 + d_B / d_a), for fluid a and boundary b.
-  void morris_wall_velocity(const Particles& P, int a, int b, double dx, double dy, double& du,
-                            double& dv) const {
-    const Solid& s = solids_[P.solid[b - P.fluid]];
-    double da, db;
-    s.morris_distances(box_, P.x[a], P.y[a], dx, dy, da, db);
-    da = std::max(da, 1e-3 * prm_.h);  // a particle on the wall: beta -> cap
-    const double beta = std::min(prm_.beta_max, 1.0 + std::max(db, 0.0) / da);
-    du = beta * (P.u[a] - s.vx);
-    dv = beta * (P.v[a] - s.vy);
-  }
-
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int nf = P.fluid;
     const bool continuity = prm_.density == DensityMethod::Continuity;
     const double *u = P.u.data(), *v = P.v.data(), *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
+    const WallContext<Kernel> ctx = context();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
@@ -204,37 +155,24 @@ class PairLoop final : public ForceEvaluator {
             dv = va - gather(v, idx);
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
-      PairSums wall;
-      if constexpr (std::is_same_v<Wall, MorrisWall>) {
-        wall = sum_pairs(P, a, row.fluid_end, walls,
-                         [&](const int* idx, int valid, const Vec& dx, const Vec& dy, Vec& du, Vec& dv) {
-                           // v_aB = beta (v_a - v_wall), lane by lane: beta comes
-                           // from the distances to the solid's tangent plane.
-                           for (int i = 0; i < kLanes; ++i) {
-                             double dui = 0, dvi = 0;
-                             if (i < valid) morris_wall_velocity(P, a, idx[i], dx[i], dy[i], dui, dvi);
-                             du[i] = dui;
-                             dv[i] = dvi;
-                           }
-                         });
-      } else {
-        wall = sum_pairs(P, a, row.fluid_end, walls,
-                         [&](const int* idx, int, const Vec&, const Vec&, Vec& du, Vec& dv) {
-                           du = ua - gather(seen_u, idx);
-                           dv = va - gather(seen_v, idx);
-                         });
-      }
+      const PairSums wall = sum_pairs(
+          P, a, row.fluid_end, walls,
+          [&](const int* idx, int valid, const Vec& dx, const Vec& dy, Vec& du, Vec& dv) {
+            Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
+          });
       P.ax[a] = fluid.ax + wall.ax + prm_.gx;
       P.ay[a] = fluid.ay + wall.ay + prm_.gy;
       P.drho[a] = continuity ? fluid.drho + wall.drho : 0.0;
       const double bx = fluid.bx + wall.bx, by = fluid.by + wall.by;
       P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
+      P.grad_cx[a] = bx;
+      P.grad_cy[a] = by;
       P.wall_ax[a] = wall.ax;  // kept apart for the drag on the solid
       P.wall_ay[a] = wall.ay;
     }
     const int n = P.size();
     for (int b = nf; b < n; ++b) {
-      P.ax[b] = P.ay[b] = P.drho[b] = P.residual[b] = 0.0;
+      P.ax[b] = P.ay[b] = P.drho[b] = P.residual[b] = P.grad_cx[b] = P.grad_cy[b] = 0.0;
     }
   }
 
@@ -288,10 +226,6 @@ std::unique_ptr<ForceEvaluator> make_force_evaluator(const SphConfig& sph, const
       });
     });
   });
-}
-
-double kernel_support_factor(KernelKind kind) {
-  return kind == KernelKind::WendlandC2 ? WendlandC2::kSupportFactor : QuinticSpline::kSupportFactor;
 }
 
 }  // namespace sph

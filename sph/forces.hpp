@@ -48,7 +48,4 @@ class ForceEvaluator {
 std::unique_ptr<ForceEvaluator> make_force_evaluator(const SphConfig& sph, const ForceParams& params,
                                                      const Box& box, std::vector<Solid> solids);
 
-// Support radius / h of a kernel kind.
-double kernel_support_factor(KernelKind kind);
-
 }  // namespace sph

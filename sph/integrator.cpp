@@ -33,6 +33,7 @@ void ModifiedEuler::step(Particles& P, double dt, const Evaluate& evaluate) {
   P.u.head(nf) = u0_.head(nf) + dt * P.ax.head(nf);
   P.v.head(nf) = v0_.head(nf) + dt * P.ay.head(nf);
   if (density_) P.rho.head(nf) = rho0_.head(nf) + dt * P.drho.head(nf);
+  if (shifting_) shifting_->apply(P, dt);
   wrap(box_, P);
   evaluate(P);
 }
@@ -49,12 +50,14 @@ void Leapfrog::step(Particles& P, double dt, const Evaluate& evaluate) {
   if (density_) P.rho.head(nf) += dt * P.drho.head(nf);
   P.x += half * P.u;  // drift
   P.y += half * P.v;
+  if (shifting_) shifting_->apply(P, dt);
   wrap(box_, P);
 }
 
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density) {
-  if (kind == IntegratorKind::Leapfrog) return std::make_unique<Leapfrog>(box, integrate_density);
-  return std::make_unique<ModifiedEuler>(box, integrate_density);
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density,
+                                            std::optional<ParticleShifting> shifting) {
+  if (kind == IntegratorKind::Leapfrog) return std::make_unique<Leapfrog>(box, integrate_density, shifting);
+  return std::make_unique<ModifiedEuler>(box, integrate_density, shifting);
 }
 
 }  // namespace sph

@@ -22,10 +22,12 @@
 #include "sph/config.hpp"
 #include "sph/domain.hpp"
 #include "sph/particles.hpp"
+#include "sph/shifting.hpp"
 
 #include <Eigen/Core>
 
 #include <memory>
+#include <optional>
 #include <type_traits>
 
 namespace sph {
@@ -59,9 +61,14 @@ class Integrator {
   virtual bool ends_evaluated() const = 0;
 };
 
+// Both integrators shift the particles (sph/shifting.hpp) after their last
+// position update when given a ParticleShifting: before the final
+// evaluation in ModifiedEuler, so the derived fields belong to the shifted
+// state, and at the end of Leapfrog, which evaluates at the next half step.
 class ModifiedEuler final : public Integrator {
  public:
-  ModifiedEuler(const Box& box, bool integrate_density) : box_(box), density_(integrate_density) {}
+  ModifiedEuler(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting)
+      : box_(box), density_(integrate_density), shifting_(shifting) {}
   void step(Particles& particles, double dt, const Evaluate& evaluate) override;
   int evaluations_per_step() const override { return 2; }
   bool ends_evaluated() const override { return true; }
@@ -71,12 +78,14 @@ class ModifiedEuler final : public Integrator {
 
   Box box_;
   bool density_;
+  std::optional<ParticleShifting> shifting_;
   Eigen::ArrayXd x0_, y0_, u0_, v0_, rho0_;
 };
 
 class Leapfrog final : public Integrator {
  public:
-  Leapfrog(const Box& box, bool integrate_density) : box_(box), density_(integrate_density) {}
+  Leapfrog(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting)
+      : box_(box), density_(integrate_density), shifting_(shifting) {}
   void step(Particles& particles, double dt, const Evaluate& evaluate) override;
   int evaluations_per_step() const override { return 1; }
   bool ends_evaluated() const override { return false; }
@@ -84,8 +93,10 @@ class Leapfrog final : public Integrator {
  private:
   Box box_;
   bool density_;
+  std::optional<ParticleShifting> shifting_;
 };
 
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density);
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density,
+                                            std::optional<ParticleShifting> shifting = std::nullopt);
 
 }  // namespace sph

@@ -3,6 +3,7 @@
 // w and dw take a double or a simd::Vec of distances (branch-free either way).
 #pragma once
 
+#include "sph/config.hpp"
 #include "sph/simd.hpp"
 
 #include <algorithm>
@@ -86,5 +87,10 @@ struct WendlandC2 {
     return -5.0 * sigma * inv_h * q * t * t * t;
   }
 };
+
+// Support radius / h of a kernel kind.
+inline double kernel_support_factor(KernelKind kind) {
+  return kind == KernelKind::WendlandC2 ? WendlandC2::kSupportFactor : QuinticSpline::kSupportFactor;
+}
 
 }  // namespace sph

@@ -6,18 +6,21 @@
 
 namespace sph {
 
-LatticeFlow lattice_flow(const Particles& P, const Config& c) {
+LatticeFlow lattice_flow(const FieldView& P, const Config& c) {
   LatticeFlow f;
   const double L = c.geometry.cell, F = c.forcing.body_force, mu = c.fluid.rho0 * c.fluid.nu;
   double flux = 0, usum = 0, mass = 0, drag = 0;
-  for (int a = 0; a < P.fluid; ++a) {
+  int fluid = 0;
+  for (int a = 0; a < P.n; ++a) {
+    if (!P.is_fluid(a)) continue;
     flux += P.u[a] * P.m[a] / P.rho[a];
     usum += P.u[a];
     mass += P.m[a];
     drag -= P.m[a] * P.wall_ax[a];
+    ++fluid;
   }
   f.superficial_velocity = flux / (L * L);
-  f.mean_fluid_velocity = P.fluid > 0 ? usum / P.fluid : 0.0;
+  f.mean_fluid_velocity = fluid > 0 ? usum / fluid : 0.0;
   f.drag_per_length = drag;
   f.body_force_per_length = F * mass;
   f.permeability = F != 0 ? c.fluid.nu * f.superficial_velocity / F : 0.0;

@@ -3,7 +3,7 @@
 // profiles, docs/physics.md eqs. (39)-(43).
 #pragma once
 
-#include "sph/cases.hpp"
+#include "sph/case.hpp"
 #include "sph/config.hpp"
 
 #include <vector>
@@ -23,7 +23,11 @@ struct LatticeFlow {
   double drag_coefficient = 0;       // K = drag / (mu U_s) [-]
 };
 
-LatticeFlow lattice_flow(const Particles& particles, const Config& config);
+// `field` must carry the masses and the wall forces (the solver's particles).
+LatticeFlow lattice_flow(const FieldView& field, const Config& config);
+inline LatticeFlow lattice_flow(const Particles& particles, const Config& config) {
+  return lattice_flow(FieldView::of(particles), config);
+}
 
 // u of fluid particles within dx/2 of the line x = x_line, binned by y into
 // `bins` bins over [0, L] (periodic images counted). Empty bins hold NaN.

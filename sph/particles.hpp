@@ -23,6 +23,7 @@ struct Particles {
   Eigen::ArrayXd ax, ay;    // acceleration [m/s^2]
   Eigen::ArrayXd drho;      // density rate [kg/m^3/s]
   Eigen::ArrayXd residual;  // h |sum_b (m_b/rho_b) grad_a W_ab| (fluid) [-]
+  Eigen::ArrayXd grad_cx, grad_cy;  // sum_b (m_b/rho_b) grad_a W_ab (fluid): concentration gradient [1/m]
   Eigen::ArrayXd wall_ax, wall_ay;  // part of (ax, ay) from boundary neighbours (fluid) [m/s^2]
   // Boundary particles only (indexed from 0 = first boundary particle).
   Eigen::ArrayXi solid;     // which solid the particle belongs to
@@ -35,8 +36,8 @@ struct Particles {
   ParticleKind kind(int i) const { return i < fluid ? ParticleKind::Fluid : ParticleKind::Boundary; }
 
   // The arrays holding one value per particle (not the boundary-only ones).
-  std::array<Eigen::ArrayXd*, 13> per_particle() {
-    return {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &wall_ax, &wall_ay};
+  std::array<Eigen::ArrayXd*, 15> per_particle() {
+    return {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &grad_cx, &grad_cy, &wall_ax, &wall_ay};
   }
 
   // Sizes every array for `fluid_count` fluid and `boundary_count` boundary

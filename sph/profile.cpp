@@ -5,10 +5,6 @@
 
 namespace sph {
 
-ProfileBinning channel_binning(const Config& c) {
-  return {0.0, c.geometry.width, c.geometry.particles_across};
-}
-
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,
                     double y_hi, int bins) {
   Profile p;
@@ -35,8 +31,8 @@ Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind,
   return p;
 }
 
-void apply_exact(Profile& p, const ChannelExact& exact, double t) {
-  for (size_t b = 0; b < p.y.size(); ++b) p.u_exact[b] = exact(p.y[b], t);
+void apply_exact(Profile& p, const std::function<double(double)>& exact_u) {
+  for (size_t b = 0; b < p.y.size(); ++b) p.u_exact[b] = exact_u(p.y[b]);
 }
 
 ProfileErrors profile_errors(const Profile& p) {

@@ -1,11 +1,10 @@
-// Binned velocity profile of a channel and its errors against the exact
-// solution, docs/physics.md eqs. (35)-(37). Shared by the solver's summary
-// and the monitor, so both report the same numbers.
+// Binned velocity profile u(y) and its errors against an exact solution,
+// docs/physics.md eqs. (35)-(37). Cases measure with it (sph/case.hpp), so
+// the solver's summary and the monitor report the same numbers.
 #pragma once
 
-#include "sph/exact.hpp"
-
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace sph {
@@ -25,21 +24,13 @@ struct ProfileErrors {
   int bins = 0;  // non-empty bins used
 };
 
-// Where a channel case's profile is binned: [0, width], one bin per fluid
-// row (bin width = row spacing).
-struct ProfileBinning {
-  double lo = 0, hi = 0;
-  int bins = 0;
-};
-ProfileBinning channel_binning(const Config& config);
-
 // Bins fluid particles (kind == 0, or all when kind is null) by y into
 // `bins` equal bins over [y_lo, y_hi], averaging u over x.
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,
                     double y_hi, int bins);
 
-// Fills profile.u_exact at time t.
-void apply_exact(Profile& profile, const ChannelExact& exact, double t);
+// Fills profile.u_exact from the exact u at each bin's mean y.
+void apply_exact(Profile& profile, const std::function<double(double y)>& exact_u);
 
 ProfileErrors profile_errors(const Profile& profile);
 

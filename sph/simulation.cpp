@@ -21,15 +21,19 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.density = c.sph.density;
   return p;
 }
+std::optional<ParticleShifting> shifting(const Config& c, double h) {
+  if (c.sph.regularisation != RegularisationKind::Shifting) return std::nullopt;
+  return ParticleShifting{c.sph.shifting_coefficient, h};
+}
 }  // namespace
 
 Simulation::Simulation(const Config& config)
     : config_(config),
-      setup_(build_case(config)),
+      case_(case_of(config)),
+      setup_(case_.build(config)),
       c_(config.resolved_sound_speed()),
       integrator_(make_integrator(config.time.integrator, setup_.box,
-                                  config.sph.density == DensityMethod::Continuity)),
-      exact_(ChannelExact::for_config(config)) {
+                                  config.sph.density == DensityMethod::Continuity, shifting(config, setup_.h))) {
   config_.sph.sound_speed = c_;  // the resolved config names the c in use
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
                                  setup_.solids);
@@ -130,13 +134,8 @@ Diagnostics Simulation::diagnostics() const {
   return compute_diagnostics(setup_.particles, config_.fluid.rho0);
 }
 
-std::optional<Profile> Simulation::profile() const {
-  if (!exact_) return std::nullopt;
-  const Particles& P = setup_.particles;
-  const ProfileBinning bins = channel_binning(config_);
-  Profile p = bin_profile(P.fluid, P.y.data(), P.u.data(), nullptr, bins.lo, bins.hi, bins.bins);
-  apply_exact(p, *exact_, t_);
-  return p;
+Measures Simulation::measure() const {
+  return case_.measure(config_, FieldView::of(setup_.particles), t_);
 }
 
 }  // namespace sph

@@ -2,14 +2,12 @@
 // config, the integrator and the clock. No I/O; the solver node drives it.
 #pragma once
 
-#include "sph/cases.hpp"
+#include "sph/case.hpp"
 #include "sph/cell_reorder.hpp"
 #include "sph/config.hpp"
 #include "sph/diagnostics.hpp"
-#include "sph/exact.hpp"
 #include "sph/forces.hpp"
 #include "sph/integrator.hpp"
-#include "sph/profile.hpp"
 #include "sph/time_step.hpp"
 
 #include <memory>
@@ -59,8 +57,9 @@ class Simulation {
   long reorders() const { return reorders_; }
 
   Diagnostics diagnostics() const;
-  // Channel cases: binned profile with the exact values at the current time.
-  std::optional<Profile> profile() const;
+  // What the case measures now (sph/case.hpp): its profile and scalars.
+  Measures measure() const;
+  const Case& case_unit() const { return case_; }
 
  private:
   void evaluate(Particles& particles);
@@ -68,13 +67,13 @@ class Simulation {
   void reorder_by_cell();
 
   Config config_;
+  const Case& case_;
   CaseSetup setup_;
   double c_;
   std::unique_ptr<ForceEvaluator> forces_;
   std::unique_ptr<NeighborGrid> grid_;
   std::unique_ptr<Integrator> integrator_;
   CellReorder reorder_;
-  std::optional<ChannelExact> exact_;
   double t_ = 0, last_dt_ = 0, max_accel_ = 0;
   long step_ = 0;
   long reorders_ = 0;

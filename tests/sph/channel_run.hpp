@@ -11,5 +11,5 @@ inline sph::ProfileErrors run_channel(const std::string& name, std::vector<std::
                                         overrides);
   sph::Simulation sim(config);
   while (!sim.finished()) sim.advance();
-  return sph::profile_errors(*sim.profile());
+  return sph::profile_errors(*sim.measure().profile);
 }

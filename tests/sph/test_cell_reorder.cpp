@@ -73,7 +73,7 @@ TEST(CellReorder, PoiseuilleProfileDoesNotDependOnTheOrder) {
         {"time.t_end=0.05", "geometry.particles_across=16", "sph.reorder_every=" + std::to_string(every)});
     sph::Simulation sim(config);
     while (!sim.finished()) sim.advance();
-    return std::make_tuple(*sim.profile(), sim.step(), sim.neighbor_list_builds());
+    return std::make_tuple(*sim.measure().profile, sim.step(), sim.neighbor_list_builds());
   };
   const auto [never, steps, builds_never] = profile_with(0);
   const auto [often, steps_often, builds_often] = profile_with(3);

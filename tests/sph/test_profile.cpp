@@ -1,4 +1,5 @@
 // Profile binning and the L2 / Linf relative error definitions.
+#include "sph/case.hpp"
 #include "sph/profile.hpp"
 
 #include <gtest/gtest.h>
@@ -30,21 +31,24 @@ TEST(Profile, RelativeErrorsFollowTheirDefinitions) {
   EXPECT_EQ(e.bins, 3);
 }
 
-TEST(Profile, ExactValuesComeFromTheConfig) {
+TEST(Profile, TheCaseMeasuresAgainstItsOwnExactSolution) {
   sph::Config c;
   c.case_kind = sph::CaseKind::Couette;
   c.forcing.wall_velocity = 2.0;
   c.geometry.width = 1.0;
+  c.geometry.particles_across = 4;
   c.fluid.nu = 1.0;
-  auto exact = sph::ChannelExact::for_config(c);
-  ASSERT_TRUE(exact);
-  sph::Profile p;
-  p.y = {0.5};
-  p.u = {0};
-  p.u_exact = {0};
-  p.count = {1};
-  sph::apply_exact(p, *exact, 100.0);
-  EXPECT_NEAR(p.u_exact[0], 1.0, 1e-12);
+  // One fluid particle at mid-gap, long after the start: Couette's V0 y / L.
+  const double x = 0.3, y = 0.5, u = 0.9, v = 0, rho = 1, p = 0;
+  const int8_t kind = 0;
+  sph::FieldView f;
+  f.n = 1;
+  f.x = &x; f.y = &y; f.u = &u; f.v = &v; f.rho = &rho; f.p = &p; f.kind = &kind;
+  const sph::Measures m = sph::case_of(c).measure(c, f, 100.0);
+  ASSERT_TRUE(m.profile && m.has_exact);
+  ASSERT_EQ(m.profile->u_exact.size(), 4u);
+  EXPECT_NEAR(m.profile->u_exact[2], 1.0, 1e-12);  // the bin holding y = 0.5
+  EXPECT_DOUBLE_EQ(m.profile->u[2], 0.9);
 }
 
 }  // namespace

@@ -1,0 +1,76 @@
+// Adami, Hu & Adams (2012) (docs/physics.md eqs. (24)-(26);
+// docs/references.md): each boundary particle w takes from its fluid
+// neighbours f
+//   v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf            (viscous term)
+//   p_w = (sum_f p_f W_wf + (g - a_wall) . sum_f rho_f r_wf W_wf) / sum_f W_wf
+//   rho_w = EOS^-1(p_w),
+// g the body force per unit mass, r_wf = r_w - r_f; a boundary particle with
+// no fluid neighbour rests at rho0 and the wall's velocity.
+#pragma once
+
+#include "sph/walls/wall.hpp"
+
+namespace sph {
+
+struct AdamiWall {
+  static constexpr const char* kName = "adami";
+
+  template <class Kernel>
+  static void update(const WallContext<Kernel>& ctx, Particles& P, const NeighborGrid& grid, int w,
+                     double& seen_u, double& seen_v) {
+    using simd::gather;
+    using simd::kLanes;
+    using simd::reduce;
+    using simd::Vec;
+    const int nf = P.fluid;
+    const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
+    const double *p = P.p.data(), *rho = P.rho.data();
+    const NeighborGrid::Row row = grid.row(w);  // fluid neighbours only
+    const int* nb = row.begin;
+    const int count = static_cast<int>(row.end - row.begin);
+    const double xw = x[w], yw = y[w];
+    Vec sw = 0.0, su = 0.0, sv = 0.0, sp = 0.0, srx = 0.0, sry = 0.0;
+    for (int k = 0; k < count; k += kLanes) {
+      const int* idx = nb + k;
+      Vec dx = xw - gather(x, idx), dy = yw - gather(y, idx);  // r_w - r_f
+      ctx.image.apply(dx, dy);
+      Vec wf = ctx.kernel.w(sqrt(dx * dx + dy * dy));
+      simd::zero_past(wf, count - k);
+      const Vec rho_wf = gather(rho, idx) * wf;
+      sw += wf;
+      su += gather(u, idx) * wf;
+      sv += gather(v, idx) * wf;
+      sp += gather(p, idx) * wf;
+      srx += rho_wf * dx;
+      sry += rho_wf * dy;
+    }
+    const Solid& s = ctx.solids[P.solid[w - nf]];
+    const ForceParams& prm = ctx.params;
+    const double w_sum = reduce(sw);
+    if (w_sum > 0) {
+      // Solids move at constant velocity here, so a_wall = 0.
+      const double pw = (reduce(sp) + prm.gx * reduce(srx) + prm.gy * reduce(sry)) / w_sum;
+      P.p[w] = pw;
+      P.rho[w] = prm.eos.density(pw);
+      P.wall_u[w - nf] = 2.0 * s.vx - reduce(su) / w_sum;
+      P.wall_v[w - nf] = 2.0 * s.vy - reduce(sv) / w_sum;
+    } else {
+      P.rho[w] = prm.rho0;
+      P.p[w] = prm.eos.pressure(prm.rho0);
+      P.wall_u[w - nf] = s.vx;
+      P.wall_v[w - nf] = s.vy;
+    }
+    seen_u = P.wall_u[w - nf];
+    seen_v = P.wall_v[w - nf];
+  }
+
+  template <class Kernel>
+  static void velocity_difference(const WallContext<Kernel>&, const Particles& P, int a,
+                                  const double* seen_u, const double* seen_v, const int* idx, int,
+                                  const simd::Vec&, const simd::Vec&, simd::Vec& du, simd::Vec& dv) {
+    du = P.u[a] - simd::gather(seen_u, idx);
+    dv = P.v[a] - simd::gather(seen_v, idx);
+  }
+};
+
+}  // namespace sph
