@@ -25,6 +25,7 @@ set(fuzz_sources
   ${CMAKE_SOURCE_DIR}/sph/cases/couette.cpp
   ${CMAKE_SOURCE_DIR}/sph/cases/cylinder_lattice.cpp
   ${CMAKE_SOURCE_DIR}/sph/cases/taylor_green.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/cavity.cpp
   ${CMAKE_SOURCE_DIR}/schema/config_error.cpp
   ${CMAKE_SOURCE_DIR}/schema/strict_yaml.cpp
   ${CMAKE_SOURCE_DIR}/schema/fields.cpp

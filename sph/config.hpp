@@ -25,8 +25,8 @@ inline constexpr double kMaxSteps = 1e9;
 
 // The flows a case file may name; each is one unit (sph/case.hpp), its name
 // and accessor one row of sph/cases/registry.cpp.
-enum class CaseKind { Poiseuille, Couette, CylinderLattice, TaylorGreen };
-inline constexpr size_t kCaseKinds = 4;
+enum class CaseKind { Poiseuille, Couette, CylinderLattice, TaylorGreen, Cavity };
+inline constexpr size_t kCaseKinds = 5;
 enum class PressureGradientKind { Symmetric, Asymmetric, Difference };
 enum class KernelKind { Quintic, WendlandC2 };
 enum class DensityMethod { Summation, Continuity };

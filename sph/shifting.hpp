@@ -1,6 +1,6 @@
-// Particle shifting, Fickian form (Lind, Xu, Stansby & Rogers 2012, eqs.
-// (21)-(24); the coefficient as in Skillen, Lind, Stansby & Rogers 2013;
-// docs/physics.md sec. 18; docs/references.md): after each step every fluid
+// Particle shifting, Fickian form (Lind, Xu, Stansby & Rogers 2012; the
+// coefficient as in Skillen, Lind, Stansby & Rogers 2013; docs/physics.md
+// sec. 19, eq. (51); docs/references.md): after each step every fluid
 // particle moves down the gradient of the particle concentration C,
 //   dr_a = -D grad C_a,   grad C_a = sum_b (m_b / rho_b) grad_a W_ab,
 //   D = A h |v_a| dt,

@@ -11,6 +11,7 @@ const Case& poiseuille_case();
 const Case& couette_case();
 const Case& cylinder_lattice_case();
 const Case& taylor_green_case();
+const Case& cavity_case();
 
 namespace {
 
@@ -25,6 +26,7 @@ const Registered kCases[] = {
     {"couette", CaseKind::Couette, couette_case},
     {"cylinder_lattice", CaseKind::CylinderLattice, cylinder_lattice_case},
     {"taylor_green", CaseKind::TaylorGreen, taylor_green_case},
+    {"cavity", CaseKind::Cavity, cavity_case},
 };
 static_assert(std::size(kCases) == kCaseKinds, "every CaseKind needs a row in kCases");
 
