@@ -64,7 +64,7 @@ struct LatticeSample {
   int64_t step = 0;
   double superficial_velocity = 0;    // mean u over the cell area [m/s]
   double drag_per_length = 0;         // fluid force on the cylinder [N/m]
-  double drag_coefficient = 0;        // K = drag / (mu U_s) [-]
+  double drag_coefficient = 0;        // K = rho0 F L^2 / (mu U_s) [-]
   double permeability = 0;            // k = nu U_s / F [m^2]
   double steady_state_change = 0;     // |U_s(t) - U_s(0.9 t)| / |U_s(t)| [-]
 };

@@ -12,6 +12,8 @@
 #include "sph/particles.hpp"
 #include "sph/profile.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -87,6 +89,25 @@ class History {
   std::vector<std::string> names_;
   std::vector<double> t_, values_;
 };
+
+// The spread of a scalar over the last third of a run, (max - min) / |mean|
+// over the samples at t >= 2 t_last / 3: a steady answer holds over that
+// window, which a slow drift cannot hide (a change over the last tenth can).
+// NaN without samples.
+inline double spread_over_last_third(const History& history, const std::string& name) {
+  const std::vector<double> v = history.series(name);
+  const std::vector<double>& t = history.times();
+  double lo = INFINITY, hi = -INFINITY, sum = 0;
+  int n = 0;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (t[i] >= 2.0 / 3.0 * t.back()) {
+      lo = std::min(lo, v[i]);
+      hi = std::max(hi, v[i]);
+      sum += v[i];
+      ++n;
+    }
+  return n > 0 ? (hi - lo) / std::abs(sum / n) : NAN;
+}
 
 // Reports a bad key and throws (a ConfigError naming the key and its source).
 using FailKey = std::function<void(const std::string& key, const std::string& what)>;

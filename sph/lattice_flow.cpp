@@ -24,8 +24,14 @@ LatticeFlow lattice_flow(const FieldView& P, const Config& c) {
   f.drag_per_length = drag;
   f.body_force_per_length = F * mass;
   f.permeability = F != 0 ? c.fluid.nu * f.superficial_velocity / F : 0.0;
-  f.drag_coefficient = f.superficial_velocity != 0 ? drag / (mu * f.superficial_velocity) : 0.0;
+  const double mu_us = mu * f.superficial_velocity;
+  f.drag_coefficient = mu_us != 0 ? c.fluid.rho0 * F * L * L / mu_us : 0.0;
+  f.drag_coefficient_pair_force = mu_us != 0 ? drag / mu_us : 0.0;
   return f;
+}
+
+double sangani_acrivos_drag(double c) {
+  return 4.0 * M_PI / (-0.5 * std::log(c) - 0.738 + c - 0.887 * c * c + 2.038 * c * c * c);
 }
 
 LineProfile line_profile(const Particles& P, const Config& c, double x_line, double dx) {

@@ -20,8 +20,20 @@ struct LatticeFlow {
   double drag_per_length = 0;
   double body_force_per_length = 0;  // F times fluid mass per unit length [N/m]
   double permeability = 0;           // k = nu U_s / F [m^2]
-  double drag_coefficient = 0;       // K = drag / (mu U_s) [-]
+  // Sangani & Acrivos (1982)'s K: the force per cylinder is the driving
+  // force over the whole cell, K = rho0 F L^2 / (mu U_s) [-], eq. (42).
+  double drag_coefficient = 0;
+  // The drag from the fluid-boundary pair forces over mu U_s, D / (mu U_s):
+  // at steady state and with the symmetric form the body force on the fluid
+  // area only, rho0 F (L^2 - pi a^2) / (mu U_s) [-], eq. (42).
+  double drag_coefficient_pair_force = 0;
 };
+
+// Sangani & Acrivos (1982)'s dilute expansion for a square array of
+// cylinders at solid fraction c = pi a^2 / L^2 (their result for Stokes flow,
+// good to a few per cent up to c ~ 0.4), eq. (42):
+//   K = 4 pi / (-ln(c)/2 - 0.738 + c - 0.887 c^2 + 2.038 c^3).
+double sangani_acrivos_drag(double solid_fraction);
 
 // `field` must carry the masses and the wall forces (the solver's particles).
 LatticeFlow lattice_flow(const FieldView& field, const Config& config);

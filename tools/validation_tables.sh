@@ -17,7 +17,7 @@ channel() {  # channel ACROSS
 lattice() {  # lattice CONFIG
   grid --config "$1" --axis geometry.spacing=2e-3,1e-3 --axis sph.wall=morris,adami \
     --axis sph.pressure_gradient=symmetric,asymmetric,difference \
-    --columns particles,superficial_velocity,drag_coefficient_K,permeability,drag_per_length,body_force_per_length,steady_state_change,max_density_variation,status "${@:2}"
+    --columns particles,superficial_velocity,drag_coefficient_pair_force,permeability,drag_per_length,body_force_per_length,steady_state_change,max_density_variation,status "${@:2}"
 }
 case $which in
   channel20) channel 20 "$@" > "$out/channel20.md" ;;

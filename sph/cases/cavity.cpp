@@ -146,18 +146,18 @@ class Cavity final : public Case {
   }
 
   // Steadiness: the spread (max - min) of the centre velocity u over the
-  // last third of the run, over the lid speed.
+  // last third of the run, over the lid speed (the centre u is near zero
+  // at low Re, so not over its own mean as spread_over_last_third is).
   void summarise(const Config& c, const History& history, Scalars& out) const override {
     const std::vector<double> u = history.series("u_centre");
     const std::vector<double>& t = history.times();
-    if (u.empty()) return;
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < u.size(); ++i)
       if (t[i] >= 2.0 / 3.0 * t.back()) {
         lo = std::min(lo, u[i]);
         hi = std::max(hi, u[i]);
       }
-    out.emplace_back("u_centre_spread_last_third", (hi - lo) / std::abs(c.forcing.wall_velocity));
+    out.emplace_back("u_centre_spread_last_third", u.empty() ? NAN : (hi - lo) / std::abs(c.forcing.wall_velocity));
   }
 };
 

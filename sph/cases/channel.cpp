@@ -64,6 +64,10 @@ CaseSetup build_channel(const Config& c, double wall_speed) {
   return s;
 }
 
+void summarise_channel(const History& history, Scalars& out) {
+  out.emplace_back("flux_spread_last_third", spread_over_last_third(history, "mean_velocity"));
+}
+
 double channel_particles(const Config& c) {
   // The x period and the wall depth scale with the kernel support (at most
   // 3 h, sph/kernel.hpp); build_channel makes no more than this.
@@ -85,6 +89,11 @@ Measures measure_channel(const Config& c, const FieldView& f, double t,
                           c.geometry.particles_across);
   apply_exact(*m.profile, [&](double y) { return exact_u(y, t); });
   m.has_exact = true;
+  double sum = 0;
+  int count = 0;
+  for (int i = 0; i < f.n; ++i)
+    if (f.is_fluid(i)) sum += f.u[i], ++count;
+  m.scalars = {{"mean_velocity", count ? sum / count : 0.0}};
   return m;
 }
 

@@ -24,7 +24,9 @@ class Couette final : public Case {
     const double V0 = c.forcing.wall_velocity, nu = c.fluid.nu, L = c.geometry.width;
     return measure_channel(c, f, t, [&](double y, double time) { return couette_velocity(y, time, V0, nu, L); });
   }
-  void summarise(const Config&, const History&, Scalars&) const override {}
+  void summarise(const Config&, const History& history, Scalars& out) const override {
+    summarise_channel(history, out);
+  }
 };
 
 }  // namespace

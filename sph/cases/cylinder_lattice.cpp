@@ -48,20 +48,28 @@ class CylinderLattice final : public Case {
     Measures m;
     if (!f.m || !f.wall_ax) return m;
     const LatticeFlow l = lattice_flow(f, c);
+    // Sangani & Acrivos's flux at this solid fraction: U_s = F L^2 / (nu K).
+    const double L = c.geometry.cell, a = c.geometry.radius;
+    const double k_sa = sangani_acrivos_drag(M_PI * a * a / (L * L));
     m.scalars = {{"superficial_velocity", l.superficial_velocity},
                  {"mean_fluid_velocity", l.mean_fluid_velocity},
                  {"drag_per_length", l.drag_per_length},
                  {"body_force_per_length", l.body_force_per_length},
                  {"permeability", l.permeability},
-                 {"drag_coefficient_K", l.drag_coefficient}};
+                 {"drag_coefficient_K", l.drag_coefficient},
+                 {"drag_coefficient_pair_force", l.drag_coefficient_pair_force},
+                 {"drag_coefficient_sangani_acrivos", k_sa},
+                 {"superficial_velocity_sangani_acrivos", c.forcing.body_force * L * L / (c.fluid.nu * k_sa)}};
     return m;
   }
-  // The flux's relative change over the last tenth of the run.
+  // The flux's relative change over the last tenth of the run (43), and its
+  // spread over the last third (43).
   void summarise(const Config&, const History& history, Scalars& out) const override {
     SteadyStateIndicator steady;
     const std::vector<double> flux = history.series("superficial_velocity");
     for (size_t i = 0; i < flux.size(); ++i) steady.add(history.times()[i], flux[i]);
     out.emplace_back("steady_state_change", steady.relative_change());
+    out.emplace_back("flux_spread_last_third", spread_over_last_third(history, "superficial_velocity"));
   }
 };
 

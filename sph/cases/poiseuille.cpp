@@ -27,7 +27,9 @@ class Poiseuille final : public Case {
     const double F = c.forcing.body_force, nu = c.fluid.nu, L = c.geometry.width;
     return measure_channel(c, f, t, [&](double y, double time) { return poiseuille_velocity(y, time, F, nu, L); });
   }
-  void summarise(const Config&, const History&, Scalars&) const override {}
+  void summarise(const Config&, const History& history, Scalars& out) const override {
+    summarise_channel(history, out);
+  }
 };
 
 }  // namespace

@@ -10,7 +10,7 @@ SUMMARY_COLUMNS = [
     "status", "l2_rel", "linf_rel", "max_density_variation", "residual_mean", "residual_max",
     "particles", "steps", "wall_s", "sound_speed",
     # cylinder lattice only
-    "superficial_velocity", "drag_coefficient_K", "permeability", "steady_state_change",
+    "superficial_velocity", "drag_coefficient_K", "drag_coefficient_pair_force", "permeability", "steady_state_change",
 ]
 
 
