@@ -4,6 +4,10 @@
 #include <cmath>
 #include <string>
 
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -24,14 +28,16 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
   start[0] = 0;
 }
 
-NeighborGrid::NeighborGrid(const Box& bounds, double support, double skin_fraction)
-    : box_(bounds), image_(bounds), support_(support), skin_(skin_fraction * support) {
+NeighborGrid::NeighborGrid(const Box& bounds, double support, Skin skin)
+    : box_(bounds), policy_(skin), support_(support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
-  if (box_.periodic_x) skin_ = std::min(skin_, box_.lx() / 3.0 - support);
-  if (box_.periodic_y) skin_ = std::min(skin_, box_.ly() / 3.0 - support);
-  skin_ = std::max(skin_, 0.0);
-  const double radius = support + skin_;
-  support2_ = radius * radius;
+  max_skin_ = (skin.adaptive ? std::max(skin.max_fraction, skin.fraction) : skin.fraction) * support;
+  if (box_.periodic_x) max_skin_ = std::min(max_skin_, box_.lx() / 3.0 - support);
+  if (box_.periodic_y) max_skin_ = std::min(max_skin_, box_.ly() / 3.0 - support);
+  max_skin_ = std::max(max_skin_, 0.0);
+  skin_ = std::min(skin.fraction * support, max_skin_);
+  const double radius = support + max_skin_;  // the cells hold the largest list radius
+  support2_ = (support + skin_) * (support + skin_);
   nx_ = std::max(1, static_cast<int>(std::floor(box_.lx() / radius * (1 + 1e-12))));
   ny_ = std::max(1, static_cast<int>(std::floor(box_.ly() / radius * (1 + 1e-12))));
   // A periodic direction with fewer than 3 cells would visit a cell twice.
@@ -45,101 +51,169 @@ NeighborGrid::NeighborGrid(const Box& bounds, double support, double skin_fracti
                                 std::to_string(3 * support) + " m)");
   cell_w_ = box_.lx() / nx_;
   cell_h_ = box_.ly() / ny_;
-  stencil_.assign(9 * static_cast<size_t>(nx_) * ny_, -1);
+  // Each cell's 3x3 block, row by row, as runs of consecutive cells. A cell
+  // reached across a periodic side gets that side's shift: r_a - r_b is then
+  // off by exactly one length, and adding it back gives the minimum image
+  // bit for bit (d - L nearbyint(d / L) with nearbyint(d / L) = -1, 0 or 1).
+  run_start_.assign(1, 0);
   for (int cy = 0; cy < ny_; ++cy)
     for (int cx = 0; cx < nx_; ++cx) {
-      int k = 0;
+      const size_t first_run = runs_.size();
       for (int oy = -1; oy <= 1; ++oy)
-        for (int ox = -1; ox <= 1; ++ox, ++k) {
+        for (int ox = -1; ox <= 1; ++ox) {
           int ix = cx + ox, iy = cy + oy;
-          if (box_.periodic_x) ix = (ix + nx_) % nx_;
-          if (box_.periodic_y) iy = (iy + ny_) % ny_;
+          double sx = 0, sy = 0;
+          if (box_.periodic_x && ix < 0) ix += nx_, sx = box_.lx();
+          if (box_.periodic_x && ix >= nx_) ix -= nx_, sx = -box_.lx();
+          if (box_.periodic_y && iy < 0) iy += ny_, sy = box_.ly();
+          if (box_.periodic_y && iy >= ny_) iy -= ny_, sy = -box_.ly();
           if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) continue;
-          stencil_[9 * static_cast<size_t>(cy * nx_ + cx) + k] = iy * nx_ + ix;
+          const int c = iy * nx_ + ix;
+          if (runs_.size() > first_run && runs_.back().last + 1 == c && runs_.back().sx == sx &&
+              runs_.back().sy == sy)
+            runs_.back().last = c;
+          else
+            runs_.push_back({c, c, sx, sy});
         }
+      run_start_.push_back(static_cast<int>(runs_.size()));
     }
-  start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
+  start_.assign(2 * static_cast<size_t>(nx_) * ny_ + 1, 0);
 }
 
 int NeighborGrid::cell_index(double x, double y) const {
   int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
   int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
-  if (box_.periodic_x) cx = ((cx % nx_) + nx_) % nx_;
-  if (box_.periodic_y) cy = ((cy % ny_) + ny_) % ny_;
+  // Positions are kept in the box: the modulo (a division) is rarely needed.
+  if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
+  if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
   cx = std::clamp(cx, 0, nx_ - 1);
   cy = std::clamp(cy, 0, ny_ - 1);
   return cy * nx_ + cx;
 }
 
-void NeighborGrid::append_candidates(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-                                     int fluid, std::vector<int>& fluid_out,
-                                     std::vector<int>& boundary_out) const {
-  const double xa = x[a], ya = y[a];
-  const int* cells = &stencil_[9 * static_cast<size_t>(cell_of_[a])];
-  for (int k = 0; k < 9; ++k) {
-    const int c = cells[k];
-    if (c < 0) continue;
-    const int s0 = start_[c], s1 = start_[c + 1];
-    // Branch-free appends: every candidate is written, and the end advances
-    // only for accepted ones (about a third), which a branch would mispredict.
-    size_t nf = fluid_out.size(), nb = boundary_out.size();
-    fluid_out.resize(nf + (s1 - s0));
-    boundary_out.resize(nb + (s1 - s0));
-    int *fo = fluid_out.data(), *bo = boundary_out.data();
-    for (int s = s0; s < s1; ++s) {
-      const int b = order_[s];
-      double dx = xa - x_sorted_[s], dy = ya - y_sorted_[s];
-      image_.apply(dx, dy);
-      const bool keep = (dx * dx + dy * dy < support2_) & (b != a);
-      fo[nf] = b;
-      nf += keep & (b < fluid);
-      bo[nb] = b;
-      nb += keep & (b >= fluid);
-    }
-    fluid_out.resize(nf);
-    boundary_out.resize(nb);
+namespace {
+
+// Slots past the last one that the list loops may read (whole blocks of 16).
+constexpr int kBlock = 16;
+
+// Writes order[s] for the slots s in [s0, s1) whose positions lie within
+// r2 of (xa, ya) under the shift (sx, sy), but slot `self`, to out[n...],
+// and returns the new n. Reads up to kBlock - 1 slots past s1 and writes up
+// to kBlock entries past the new n.
+[[gnu::always_inline]] inline size_t append_within(const double* xs, const double* ys, const int* order,
+                                                   int s0, int s1, double xa, double ya, double sx,
+                                                   double sy, double r2, int self, int* out, size_t n) {
+#ifdef __AVX512F__
+  // Sixteen candidates at a time: the distance test gives a mask, and a
+  // compress packs the accepted indices into one store.
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
+  const __m512d vsx = _mm512_set1_pd(sx), vsy = _mm512_set1_pd(sy), vr2 = _mm512_set1_pd(r2);
+  for (int s = s0; s < s1; s += kBlock) {
+    const __m512d dx0 = _mm512_add_pd(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s)), vsx);
+    const __m512d dx1 = _mm512_add_pd(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s + 8)), vsx);
+    const __m512d dy0 = _mm512_add_pd(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s)), vsy);
+    const __m512d dy1 = _mm512_add_pd(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s + 8)), vsy);
+    const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
+    const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
+    unsigned keep = k0 | static_cast<unsigned>(k1) << 8;
+    if (s1 - s < kBlock) keep &= (1u << (s1 - s)) - 1;
+    if (static_cast<unsigned>(self - s) < static_cast<unsigned>(kBlock)) keep &= ~(1u << (self - s));
+    const __m512i idx = _mm512_loadu_si512(order + s);
+    _mm512_storeu_si512(out + n, _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), idx));
+    n += static_cast<size_t>(__builtin_popcount(keep));
   }
+#else
+  // Branch-free appends: every candidate is written, and the end advances
+  // only for accepted ones (about a third), which a branch would mispredict.
+  for (int s = s0; s < s1; ++s) {
+    const double dx = (xa - xs[s]) + sx, dy = (ya - ys[s]) + sy;
+    out[n] = order[s];
+    n += (dx * dx + dy * dy < r2) & (s != self);
+  }
+#endif
+  return n;
+}
+
+}  // namespace
+
+int NeighborGrid::candidates(int c) const {
+  const int cells = cell_count();
+  int total = 0;
+  for (int r = run_start_[c]; r < run_start_[c + 1]; ++r) {
+    const Run& run = runs_[r];
+    total += start_[run.last + 1] - start_[run.first] + start_[cells + run.last + 1] - start_[cells + run.first];
+  }
+  return total;
 }
 
 size_t NeighborGrid::bytes() const {
-  return list_.capacity() * sizeof(int) + (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
-         (cell_of_.capacity() + order_.capacity() + start_.capacity() +
-          stencil_.capacity()) * sizeof(int) +
+  size_t scratch = 0;
+  for (const auto& t : thread_lists_) scratch += t.list.capacity() * sizeof(int);
+  return scratch + list_.capacity() * sizeof(int) +
+         (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
+         (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
+          histogram_.capacity() + run_start_.capacity()) * sizeof(int) +
+         runs_.capacity() * sizeof(Run) +
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
+}
+
+double NeighborGrid::adapted_skin(double d) const {
+  const double lo = std::min(policy_.min_fraction * support_, max_skin_);
+  if (!(d > 0)) return skin_;  // nothing moved: keep the skin
+  // Root of 2 s^2 (1 + s) = q (increasing in s) by bisection, in supports.
+  const double q = 2.0 * policy_.rebuild_cost * d / support_;
+  double a = 0, b = max_skin_ / support_;
+  for (int i = 0; i < 60; ++i) {
+    const double m = 0.5 * (a + b);
+    (2 * m * m * (1 + m) < q ? a : b) = m;
+  }
+  return std::clamp(b * support_, lo, max_skin_);
 }
 
 void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   if (x.size() != x_built_.size() || skin_ <= 0.0 || fluid != fluid_built_) return build(x, y, fluid);
-  const double limit2 = 0.25 * skin_ * skin_;
+  ++calls_since_build_;
+  // The largest displacement since the build (it also sets the adaptive skin).
+  double moved2 = 0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     double dx = x[i] - x_built_[i], dy = y[i] - y_built_[i];
     box_.min_image(dx, dy);
-    if (dx * dx + dy * dy > limit2) return build(x, y, fluid);
+    moved2 = std::max(moved2, dx * dx + dy * dy);
   }
+  if (moved2 <= 0.25 * skin_ * skin_) return;
+  if (policy_.adaptive) {
+    skin_ = adapted_skin(std::sqrt(moved2) / calls_since_build_);
+    support2_ = (support_ + skin_) * (support_ + skin_);
+  }
+  build(x, y, fluid);
 }
 
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
   fluid_built_ = fluid;
   if (fluid < 0 || fluid > n) fluid = n;
-  x_built_ = x;
-  y_built_ = y;
   ++builds_;
-  cell_of_.resize(n);
-  for (int i = 0; i < n; ++i) cell_of_[i] = cell_index(x[i], y[i]);
-  counting_sort(cell_of_, cell_count(), start_, order_);
-  x_sorted_.resize(n);
-  y_sorted_.resize(n);
-  for (int s = 0; s < n; ++s) {
-    x_sorted_[s] = x[order_[s]];
-    y_sorted_[s] = y[order_[s]];
-  }
-
-  // Neighbour lists: each thread lists a contiguous block of particles into
-  // its own buffer, then the blocks are copied into place in thread order.
+  calls_since_build_ = 0;
+  const int cells = cell_count(), keys = 2 * cells;
+  x_built_.resize(n);
+  y_built_.resize(n);
+  // kBlock readable slots past the last (zeros; the list loops mask them).
+  x_sorted_.resize(n + kBlock);
+  y_sorted_.resize(n + kBlock);
+  x_sorted_.tail(kBlock) = 0.0;
+  y_sorted_.tail(kBlock) = 0.0;
+  order_.resize(static_cast<size_t>(n) + kBlock);
+  std::fill(order_.end() - kBlock, order_.end(), 0);
+  key_of_.resize(n);
+  slot_of_.resize(n);
   list_start_.resize(static_cast<size_t>(n) + 1);
   list_split_.resize(static_cast<size_t>(n));
   list_start_[0] = 0;
+
+  // Every phase splits the particles into the same contiguous blocks, one a
+  // thread. The counting sort is stable whatever the thread count: each
+  // thread counts its block's keys, and key k's slots go to the threads'
+  // particles in thread order, so order_ is the serial sort's.
 #pragma omp parallel
   {
 #ifdef _OPENMP
@@ -148,39 +222,95 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const int threads = 1, t = 0;
 #endif
 #pragma omp single
-    thread_lists_.resize(threads);
-    ThreadScratch& scratch = thread_lists_[t];
-    std::vector<int>& mine = scratch.list;
-    std::vector<int>& boundary_part = scratch.boundary;
-    std::vector<int>& dropped = scratch.dropped;
-    mine.clear();
+    {
+      thread_lists_.resize(threads);
+      histogram_.assign(static_cast<size_t>(threads) * keys, 0);
+    }
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
-    for (int a = lo; a < hi; ++a) {
-      boundary_part.clear();
-      dropped.clear();
-      append_candidates(a, x, y, fluid, mine, a < fluid ? boundary_part : dropped);
-      list_split_[a] = mine.size();  // block-local for now
-      mine.insert(mine.end(), boundary_part.begin(), boundary_part.end());
-      list_start_[a + 1] = mine.size();
+    int* count = histogram_.data() + static_cast<size_t>(t) * keys;
+    for (int i = lo; i < hi; ++i) {
+      x_built_[i] = x[i];
+      y_built_[i] = y[i];
+      key_of_[i] = cell_index(x[i], y[i]) + (i >= fluid ? cells : 0);
     }
+    for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
 #pragma omp single
     {
+      int slot = 0;
+      for (int k = 0; k < keys; ++k) {
+        start_[k] = slot;
+        for (int u = 0; u < threads; ++u) {
+          int& c = histogram_[static_cast<size_t>(u) * keys + k];
+          const int here = c;
+          c = slot;
+          slot += here;
+        }
+      }
+      start_[keys] = slot;
+      max_candidates_ = 0;
+      for (int c = 0; c < cells; ++c) max_candidates_ = std::max(max_candidates_, candidates(c));
+    }
+    for (int i = lo; i < hi; ++i) {
+      const int s = count[key_of_[i]]++;
+      order_[s] = i;
+      slot_of_[i] = s;
+      x_sorted_[s] = x[i];
+      y_sorted_[s] = y[i];
+    }
+#pragma omp barrier
+
+    // Rows of the block into this thread's buffer: the fluid part over the
+    // runs' fluid slots, then (fluid particles only) the boundary part.
+    ThreadScratch& scratch = thread_lists_[t];
+    const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
+    const int* order = order_.data();
+    const double r2 = support2_;
+    const size_t room = static_cast<size_t>(max_candidates_) + kBlock;  // one row's most writes
+    size_t used = 0;
+    for (int a = lo; a < hi; ++a) {
+      if (used + room > scratch.list.size()) scratch.list.resize((used + room) * 9 / 8 + 1024);
+      int* out = scratch.list.data();
+      const int self = slot_of_[a];
+      const int key = key_of_[a], cell = key < cells ? key : key - cells;
+      const double xa = xs[self], ya = ys[self];
+      const Run* r0 = runs_.data() + run_start_[cell];
+      const Run* r1 = runs_.data() + run_start_[cell + 1];
+      for (const Run* r = r0; r != r1; ++r)
+        used = append_within(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, r->sx, r->sy,
+                             r2, self, out, used);
+      list_split_[a] = used;  // block-local for now
+      if (a < fluid)
+        for (const Run* r = r0; r != r1; ++r)
+          used = append_within(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa,
+                               ya, r->sx, r->sy, r2, -1, out, used);
+      list_start_[a + 1] = used;
+    }
+    scratch.used = used;
+#pragma omp barrier
+    // Thread 0's block starts the list: its buffer becomes the list (the old
+    // list its buffer for the next build), and the other blocks follow it.
+#pragma omp single
+    {
       size_t total = 0;
-      for (auto& l : thread_lists_) total += l.list.size();
+      for (const auto& l : thread_lists_) total += l.used;
+      list_.swap(thread_lists_[0].list);
       // An eighth of headroom, so a later build with a few more pairs
       // does not reallocate (no allocation once sizes settle).
       if (total + kOverrun > list_.capacity()) list_.reserve((total + kOverrun) * 9 / 8);
       list_.resize(total + kOverrun);
       std::fill(list_.end() - kOverrun, list_.end(), 0);
     }
-    size_t base = 0;
-    for (int k = 0; k < t; ++k) base += thread_lists_[k].list.size();
-    std::copy(mine.begin(), mine.end(), list_.begin() + static_cast<long>(base));
-    for (int a = lo; a < hi; ++a) {
-      list_start_[a + 1] += base;
-      list_split_[a] += base;
+    if (t > 0) {
+      size_t base = 0;
+      for (int u = 0; u < t; ++u) base += thread_lists_[u].used;
+      const IntList& mine = thread_lists_[t].list;
+      std::copy(mine.begin(), mine.begin() + static_cast<long>(used), list_.begin() + static_cast<long>(base));
+      for (int a = lo; a < hi; ++a) {
+        list_start_[a + 1] += base;
+        list_split_[a] += base;
+      }
     }
   }
 }

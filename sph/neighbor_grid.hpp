@@ -54,10 +54,29 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
 
 class NeighborGrid {
  public:
+  // The skin: fixed at `fraction * support` (the default), or chosen at every
+  // rebuild update() triggers from the largest displacement per update()
+  // call since the previous build (adaptive), between `min_fraction` and
+  // `max_fraction` of the support. The adaptive skin minimises the modelled
+  // cost per call, (1 + s)^2 for the pair work of lists reaching (1 + s)
+  // supports plus `rebuild_cost` / (calls between rebuilds), a rebuild
+  // coming once the fastest particle has moved s/2 supports: 2 s^2 (1 + s)
+  // = 2 rebuild_cost d / support, d the displacement per call. It depends on
+  // the positions only, so it is the same on any thread count.
+  struct Skin {
+    double fraction = 0.1;      // the fixed skin, the adaptive one's start [supports]
+    bool adaptive = false;
+    double min_fraction = 0.01;  // adaptive bounds [supports]; cells are sized for
+    double max_fraction = 0.3;   // the largest
+    double rebuild_cost = 0.25;  // one rebuild / the work between two update() calls
+  };
+
   // `bounds` must contain every particle along non-periodic directions.
-  // The skin is `skin_fraction * support`, reduced (to zero if need be) so a
-  // periodic side still holds three cells.
-  NeighborGrid(const Box& bounds, double support, double skin_fraction = 0.1);
+  // Skins are reduced (to zero if need be) so a periodic side still holds
+  // three cells.
+  NeighborGrid(const Box& bounds, double support, Skin skin);
+  NeighborGrid(const Box& bounds, double support, double skin_fraction = 0.1)
+      : NeighborGrid(bounds, support, Skin{skin_fraction}) {}
 
   // Rebuilds the lists unconditionally; `fluid` < 0 means all particles are fluid.
   void build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
@@ -72,7 +91,8 @@ class NeighborGrid {
 
   // Particle a's row: indices [begin, fluid_end) are fluid neighbours,
   // [fluid_end, end) boundary neighbours, each part in a fixed order (so sums
-  // do not depend on the thread count).
+  // do not depend on the thread count): the 3x3 block of cells around a's
+  // cell row by row (bottom to top, left to right), within a cell by index.
   struct Row {
     const int* begin;
     const int* fluid_end;
@@ -108,39 +128,56 @@ class NeighborGrid {
   int cell_count() const { return nx_ * ny_; }
 
   double support() const { return support_; }
+  // The skin of the current lists [m].
   double skin() const { return skin_; }
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
 
  private:
+  // Consecutive cells [first, last] of one cell's 3x3 block that sit in
+  // consecutive slots of the sorted order and share one periodic shift:
+  // r_a - r_b + (sx, sy) is the minimum image for every b in them.
+  struct Run {
+    int first, last;
+    double sx, sy;
+  };
+  using IntList = std::vector<int, AlignedAllocator<int>>;
+  struct ThreadScratch {
+    IntList list;     // this thread's rows; kept between builds
+    size_t used = 0;  // entries of `list` the last build wrote
+  };
+
   Box box_;
-  PeriodicImage image_;
-  double support_, skin_, support2_;  // support2_: (support + skin)^2, the list radius
+  Skin policy_;
+  double support_, skin_, max_skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
   int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
+  long calls_since_build_ = 0;        // update() calls since the last build
   int nx_, ny_;
   double cell_w_, cell_h_;
-  std::vector<int> stencil_;   // 9 neighbour cells per cell, -1 outside
-  std::vector<int> cell_of_;   // cell of each particle
-  std::vector<int> start_;     // first slot of each cell in order_, size cells+1
-  std::vector<int> order_;     // particle indices sorted by cell
+  std::vector<Run> runs_;       // each cell's block, cell c's at [run_start_[c], run_start_[c+1])
+  std::vector<int> run_start_;
+  // Sort keys: cell for fluid particles, cell_count() + cell for boundary
+  // ones, so each cell's fluid and boundary particles form two slot ranges.
+  std::vector<int> key_of_;    // key of each particle
+  std::vector<int> start_;     // first slot of each key in order_, size 2 cells + 1
+  std::vector<int> histogram_; // per thread and key: count, then first slot
+  std::vector<int> order_;     // particle indices sorted by key (stable)
+  std::vector<int> slot_of_;   // inverse of order_
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
-  // list_start_[a+1]), its boundary part from list_split_[a]. Each thread
-  // fills its own block first. 64-byte aligned: a cache line, an AVX-512
-  // vector.
+  // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
+  // aligned: a cache line, an AVX-512 vector.
   std::vector<size_t> list_start_, list_split_;
-  std::vector<int, AlignedAllocator<int>> list_;
-  struct ThreadScratch {
-    std::vector<int> list, boundary, dropped;  // kept between builds: no allocation once sized
-  };
+  IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
-  // Appends the particles b != a within the list radius to `fluid_out`
-  // (b < fluid) or `boundary_out` (b >= fluid), in cell-stencil order.
-  void append_candidates(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid,
-                         std::vector<int>& fluid_out, std::vector<int>& boundary_out) const;
+  // The adaptive skin for a largest displacement per update() call of `d` [m].
+  double adapted_skin(double d) const;
+  // The slots cell c's block covers, fluid and boundary.
+  int candidates(int c) const;
+  int max_candidates_ = 0;      // most slots any cell's block covers, at the last build
 };
 
 }  // namespace sph
