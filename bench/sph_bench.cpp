@@ -12,7 +12,12 @@
 //                         what it held before building the run, / particles
 //   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
 //              rebuilt only once a particle has moved half the skin)
+//   rebuilds / step = rebuilds / steps timed
 //   one rebuild / step  = time of one forced list rebuild / time of one step
+//                         without a rebuild (the mean over the timed steps that
+//                         did not rebuild, fastest segment)
+//   rebuild share = rebuilds / step x one rebuild / step: the time the run
+//                   spends rebuilding, over its time without rebuilds
 //   reorder / step      = one sort of the fluid particles by cell plus the list
 //                         rebuild it needs / (time of one step x sph.reorder_every)
 //                         (config default when the run itself never reorders)
@@ -24,7 +29,20 @@
 //           never sorted; what locality is worth)
 //
 //   build/bin/sph_bench [--sizes 2e3,1e4,1e5,1e6] [--threads 1,2] [--seconds 3]
-//                       [--case NAME] [--shuffle] [--set key=value]...
+//                       [--case NAME] [--shuffle] [--skin adaptive|FRACTION]
+//                       [--set key=value]...
+// --skin replays every timed step's positions through a second neighbour grid
+// with that skin (NeighborGrid::Skin; the run itself keeps its fixed 0.1)
+// and prints a second table:
+//   rebuilds / step = the replay grid's rebuilds / steps timed
+//   entries / run's = its list entries over the run's, both averaged over
+//                     the timed steps
+//   grid time / step = its update() calls (rebuilds included) / steps timed,
+//                      over the run's step without a rebuild
+//   est. step / run's = (step without rebuild x entries / run's + grid time)
+//                       / the run's mean step (rebuilds included): the step
+//                       with the replay's skin over the run's, if the step's
+//                       work scales with the list entries
 // Defaults to PySPH's setting for comparison (h = dx, one force evaluation a
 // step): --set sph.h_over_dx=1 --set time.integrator=leapfrog; later --set
 // options override these.
@@ -44,6 +62,7 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -94,7 +113,10 @@ sph::Config sized_config(const std::string& name, double n, std::vector<std::str
 struct Row {
   int particles = 0, threads = 0, steps = 0, evaluations = 0;
   long rebuilds = 0;
-  double h_over_dx = 0, step_s = 0, list_entries = 0, baseline_bytes = 0, peak_bytes = 0;
+  double h_over_dx = 0, step_s = 0, quiet_step_s = 0, list_entries = 0, baseline_bytes = 0, peak_bytes = 0;
+  // The --skin replay grid: rebuilds, mean entries (and the run's), time.
+  long replay_rebuilds = 0;
+  double replay_entries = 0, run_entries = 0, replay_s = 0, replay_skin = 0;
   double build_s = 0, reorder_s = 0, publish_s = 0;
   int state_every = 0, reorder_every = 0;
   char integrator[16] = {};
@@ -117,6 +139,7 @@ void shuffle_fluid(sph::Simulation& sim) {
 }
 
 Row measure(const std::string& name, double n, int threads, double budget_s, bool shuffle,
+            const std::optional<sph::NeighborGrid::Skin>& replay_skin,
             const std::vector<std::string>& overrides) {
   omp_set_num_threads(threads);
   Row r;
@@ -129,27 +152,61 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   const int N = sim.particles().size();
   sim.advance();  // warm-up: first lists, caches
   const long builds0 = sim.neighbor_list_builds();
+  const sph::Particles& P = sim.particles();
+  std::optional<sph::NeighborGrid> replay;
+  if (replay_skin) {
+    replay.emplace(sim.setup().box, sim.support(), *replay_skin);
+    replay->build(P.x, P.y, P.fluid);
+  }
+  sph::NeighborGrid run_lists(sim.setup().box, sim.support());  // the run's kind, for its entries
   // The budget in five segments; the fastest segment's time per step is
-  // reported (this VM's speed drifts by +-15 % over seconds).
+  // reported (this VM's speed drifts by +-15 % over seconds), and its time
+  // per step over the steps that did not rebuild.
   int steps = 0;
-  r.step_s = 1e300;
+  r.step_s = r.quiet_step_s = 1e300;
   for (int segment = 0; segment < 5; ++segment) {
-    int k = 0;
-    const auto t0 = Clock::now();
-    while (seconds_since(t0) < 0.2 * budget_s || k < 2) {
+    int k = 0, quiet = 0;
+    double quiet_s = 0, wall_s = 0;
+    while (wall_s < 0.2 * budget_s || k < 2 || quiet < 1) {
+      const long before = sim.neighbor_list_builds(), reorders = sim.reorders();
+      const auto t0 = Clock::now();
       sim.advance();
+      const double dt = seconds_since(t0);
+      wall_s += dt;
       ++k;
+      if (sim.neighbor_list_builds() == before) quiet_s += dt, ++quiet;
+      if (replay) {
+        // A reorder permutes the particles: the run rebuilt, and so must the replay.
+        const bool reordered = sim.reorders() != reorders;
+        const auto tr = Clock::now();
+        if (reordered) replay->build(P.x, P.y, P.fluid);
+        else replay->update(P.x, P.y, P.fluid);
+        r.replay_s += seconds_since(tr);
+        r.replay_entries += static_cast<double>(replay->pair_count());
+        // The run's own entries now: its lists are private, so a grid of
+        // its kind follows the same rebuild rule (not timed).
+        if (reordered) run_lists.build(P.x, P.y, P.fluid);
+        else run_lists.update(P.x, P.y, P.fluid);
+        r.run_entries += static_cast<double>(run_lists.pair_count());
+      }
     }
-    r.step_s = std::min(r.step_s, seconds_since(t0) / k);
+    r.step_s = std::min(r.step_s, wall_s / k);
+    r.quiet_step_s = std::min(r.quiet_step_s, quiet_s / quiet);
     steps += k;
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
+  if (replay) {
+    r.replay_rebuilds = replay->builds() - 1;
+    r.replay_entries /= steps;
+    r.run_entries /= steps;
+    r.replay_s /= steps;
+    r.replay_skin = replay->skin() / sim.support();
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   r.peak_bytes = usage.ru_maxrss * 1024.0;  // before the grid below adds its own lists
 
   // Neighbour search alone: forced rebuilds of the run's own kind of lists.
-  const sph::Particles& P = sim.particles();
   sph::NeighborGrid grid(sim.setup().box, sim.support());
   grid.build(P.x, P.y, P.fluid);
   const auto tb = Clock::now();
@@ -204,6 +261,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
 
 // Runs measure() in a child process; returns false if it failed.
 bool measure_in_child(const std::string& name, double n, int threads, double budget_s, bool shuffle,
+                      const std::optional<sph::NeighborGrid::Skin>& replay_skin,
                       const std::vector<std::string>& overrides, Row& row) {
   int fds[2];
   if (pipe(fds) != 0) return false;
@@ -213,7 +271,7 @@ bool measure_in_child(const std::string& name, double n, int threads, double bud
     close(fds[0]);
     int code = 0;
     try {
-      const Row r = measure(name, n, threads, budget_s, shuffle, overrides);
+      const Row r = measure(name, n, threads, budget_s, shuffle, replay_skin, overrides);
       code = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r) ? 0 : 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sph_bench: %s: %s\n", name.c_str(), e.what());
@@ -238,6 +296,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> cases{"poiseuille", "cylinder_lattice_re003"};
   std::vector<std::string> overrides{"sph.h_over_dx=1", "time.integrator=leapfrog"};
   bool shuffle = false;
+  std::optional<sph::NeighborGrid::Skin> replay_skin;
   for (int i = 1; i < argc; i += 2) {
     const bool has_value = i + 1 < argc;
     if (!std::strcmp(argv[i], "--shuffle")) {
@@ -248,10 +307,19 @@ int main(int argc, char** argv) {
     else if (has_value && !std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
     else if (has_value && !std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
-    else {
+    else if (has_value && !std::strcmp(argv[i], "--skin")) {
+      sph::NeighborGrid::Skin skin;
+      if (!std::strcmp(argv[i + 1], "adaptive")) skin.adaptive = true;
+      else if (char* end; (skin.fraction = std::strtod(argv[i + 1], &end)) < 0 || *end || end == argv[i + 1]) {
+        std::fprintf(stderr, "sph_bench: --skin takes 'adaptive' or a fraction of the support >= 0, not '%s'\n",
+                     argv[i + 1]);
+        return 2;
+      }
+      replay_skin = skin;
+    } else {
       std::fprintf(stderr,
                    "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME] "
-                   "[--shuffle] [--set key=value]...\n");
+                   "[--shuffle] [--skin adaptive|FRACTION] [--set key=value]...\n");
       return 2;
     }
   }
@@ -263,26 +331,45 @@ int main(int argc, char** argv) {
   }
   std::printf("| case | particles | h/dx | integrator | order | threads | steps timed | particle-updates/s "
               "| pair interactions/s | ns / particle / step | peak bytes / particle | rebuilds "
-              "| one rebuild / step | reorder / step | publish / step |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| rebuilds / step | one rebuild / step | rebuild share | reorder / step | publish / step |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
+  std::vector<std::string> replay_rows;
   for (const auto& name : cases)
     for (double n : sizes)
       for (double t : threads) {
         Row r;
-        if (!measure_in_child(name, n, static_cast<int>(t), budget, shuffle, overrides, r)) {
+        if (!measure_in_child(name, n, static_cast<int>(t), budget, shuffle, replay_skin, overrides, r)) {
           std::fprintf(stderr, "sph_bench: %s at %g particles, %g threads failed\n", name.c_str(), n, t);
           ++failures;
           continue;
         }
         const double updates = r.particles / r.step_s;
-        std::printf("| %s | %d | %g | %s | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.0f %% | %.2f %% | %.3f %% |\n",
+        const double per_step = static_cast<double>(r.rebuilds) / r.steps;
+        std::printf("| %s | %d | %g | %s | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.3f | %.2f | %.1f %% "
+                    "| %.2f %% | %.3f %% |\n",
                     name.c_str(), r.particles, r.h_over_dx, r.integrator, r.order, r.threads, r.steps, updates,
                     r.list_entries * r.evaluations / r.step_s, 1e9 / updates,
-                    (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, 100 * r.build_s / r.step_s,
+                    (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, per_step,
+                    r.build_s / r.quiet_step_s, 100 * per_step * r.build_s / r.quiet_step_s,
                     100 * r.reorder_s / (r.step_s * r.reorder_every),
                     100 * r.publish_s / (r.step_s * r.state_every));
         std::fflush(stdout);
+        if (replay_skin) {
+          char line[512];
+          std::snprintf(line, sizeof line, "| %s | %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(),
+                        r.particles, r.threads, replay_skin->adaptive ? "adaptive" : "fixed", r.replay_skin,
+                        static_cast<double>(r.replay_rebuilds) / r.steps, r.replay_entries / r.run_entries,
+                        r.replay_s / r.quiet_step_s,
+                        (r.quiet_step_s * r.replay_entries / r.run_entries + r.replay_s) / r.step_s);
+          replay_rows.push_back(line);
+        }
       }
+  if (replay_skin) {
+    std::printf("\n| case | particles | threads | replay skin | its skin at the end / support | rebuilds / step "
+                "| entries / run's | grid time / step | est. step / run's |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& line : replay_rows) std::fputs(line.c_str(), stdout);
+  }
   return failures ? 1 : 0;
 }
