@@ -2,6 +2,7 @@
 #include "sph/neighbor_grid.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -106,4 +107,126 @@ TEST(Box, ArrayWrapMatchesScalarWrapWithinOneLength) {
     EXPECT_TRUE(x[i] >= box.x0 && x[i] < box.x1 && y[i] >= box.y0 && y[i] < box.y1) << i;
   }
 }
+}  // namespace
+
+namespace {
+
+// Each row by its definition: the particles b != a within the list radius,
+// fluid ones first, then (fluid a only) boundary ones, each part walking
+// a's 3x3 block of cells row by row, left to right, and a cell by index.
+std::vector<std::vector<int>> reference_rows(const sph::Box& box, const sph::NeighborGrid& grid,
+                                             const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                                             int fluid, std::vector<int>& splits) {
+  const int n = static_cast<int>(x.size()), nx = grid.cells_x(), ny = grid.cells_y();
+  std::vector<std::vector<int>> in_cell(grid.cell_count());
+  for (int b = 0; b < n; ++b) in_cell[grid.cell_index(x[b], y[b])].push_back(b);
+  const sph::PeriodicImage image(box);
+  const double radius = grid.support() + grid.skin();
+  std::vector<std::vector<int>> rows(n);
+  splits.assign(n, 0);
+  for (int a = 0; a < n; ++a) {
+    const int c = grid.cell_index(x[a], y[a]), cx = c % nx, cy = c / nx;
+    for (int part = 0; part < (a < fluid ? 2 : 1); ++part) {
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int ox = -1; ox <= 1; ++ox) {
+          int ix = cx + ox, iy = cy + oy;
+          if (box.periodic_x) ix = (ix + nx) % nx;
+          if (box.periodic_y) iy = (iy + ny) % ny;
+          if (ix < 0 || ix >= nx || iy < 0 || iy >= ny) continue;
+          for (int b : in_cell[iy * nx + ix]) {
+            if (b == a || (b >= fluid) != (part == 1)) continue;
+            double dx = x[a] - x[b], dy = y[a] - y[b];
+            image.apply(dx, dy);
+            if (dx * dx + dy * dy < radius * radius) rows[a].push_back(b);
+          }
+        }
+      if (part == 0) splits[a] = static_cast<int>(rows[a].size());
+    }
+  }
+  return rows;
+}
+
+// Rows hold exactly the reference's entries in the reference's order (the
+// order the pair sums run in), on any thread count.
+void check_rows(bool periodic_x, bool periodic_y) {
+  sph::Box box;
+  box.x0 = -1; box.x1 = 2.3; box.y0 = 0.5; box.y1 = 2.0;
+  box.periodic_x = periodic_x;
+  box.periodic_y = periodic_y;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
+  const int n = 1500, fluid = 1200;
+  Eigen::ArrayXd x(n), y(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+  x[5] = x[4]; y[5] = y[4];  // coincident particles list each other
+  x[fluid + 1] = x[3]; y[fluid + 1] = y[3];
+  x[6] = box.x0; y[6] = box.y0;  // on the box's lower edges
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    sph::NeighborGrid grid(box, 0.23);
+    grid.build(x, y, fluid);
+    std::vector<int> splits;
+    const auto rows = reference_rows(box, grid, x, y, fluid, splits);
+    size_t total = 0;
+    for (int a = 0; a < n; ++a) {
+      const auto r = grid.row(a);
+      ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads";
+      ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
+      total += rows[a].size();
+    }
+    EXPECT_EQ(grid.pair_count(), total);
+    EXPECT_GT(total, 20u * n);
+  }
+  omp_set_num_threads(1);
+}
+
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicX) { check_rows(true, false); }
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicXY) { check_rows(true, true); }
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountClosedBox) { check_rows(false, false); }
+
+// The adaptive skin: larger when particles move further per update() call,
+// within its bounds, and the lists stay complete throughout.
+TEST(NeighborGrid, AdaptiveSkinFollowsTheDisplacementPerCall) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 4; box.y0 = 0; box.y1 = 3;
+  box.periodic_x = box.periodic_y = true;
+  const double support = 0.3;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1), angle(0, 6.283);
+  const int n = 600;
+  Eigen::ArrayXd x0(n), y0(n), vx(n), vy(n);
+  for (int i = 0; i < n; ++i) {
+    x0[i] = ux(rng); y0[i] = uy(rng);
+    const double phi = angle(rng);
+    vx[i] = std::cos(phi); vy[i] = std::sin(phi);
+  }
+  sph::NeighborGrid::Skin policy;
+  policy.adaptive = true;
+  auto skin_after = [&](double step) {  // moving `step` supports a call
+    sph::NeighborGrid grid(box, support, policy);
+    Eigen::ArrayXd x = x0, y = y0;
+    grid.build(x, y);
+    for (int call = 0; call < 60; ++call) {
+      x += step * support * vx;
+      y += step * support * vy;
+      for (int i = 0; i < n; ++i) box.wrap(x[i], y[i]);
+      grid.update(x, y);
+      Pairs found;
+      for (int a = 0; a < n; ++a)
+        grid.for_each_neighbor(a, x, y, [&](int b, double, double, double r2) {
+          if (r2 < support * support) found.insert({a, b});
+        });
+      EXPECT_EQ(found, brute_force(box, x, y, support)) << "call " << call;
+      EXPECT_GE(grid.skin(), policy.min_fraction * support * (1 - 1e-12));
+      EXPECT_LE(grid.skin(), policy.max_fraction * support * (1 + 1e-12));
+    }
+    return grid.skin();
+  };
+  const double slow = skin_after(0.001), fast = skin_after(0.05), faster = skin_after(0.5);
+  EXPECT_LT(slow, 0.1 * support);  // slow motion: a skin thinner than the fixed one
+  EXPECT_LT(slow, fast);
+  EXPECT_LT(fast, faster);
+  EXPECT_NEAR(faster, policy.max_fraction * support, 1e-12);  // bounded
+}
+
 }  // namespace
