@@ -36,25 +36,33 @@ NeighborGrid::NeighborGrid(const Box& bounds, double support, Skin skin)
   if (box_.periodic_y) max_skin_ = std::min(max_skin_, box_.ly() / 3.0 - support);
   max_skin_ = std::max(max_skin_, 0.0);
   skin_ = std::min(skin.fraction * support, max_skin_);
-  const double radius = support + max_skin_;  // the cells hold the largest list radius
   support2_ = (support + skin_) * (support + skin_);
-  nx_ = std::max(1, static_cast<int>(std::floor(box_.lx() / radius * (1 + 1e-12))));
-  ny_ = std::max(1, static_cast<int>(std::floor(box_.ly() / radius * (1 + 1e-12))));
+  size_cells();
+}
+
+void NeighborGrid::size_cells() {
+  const double radius = support_ + skin_;
+  const int nx = std::max(1, static_cast<int>(std::floor(box_.lx() / radius * (1 + 1e-12))));
+  const int ny = std::max(1, static_cast<int>(std::floor(box_.ly() / radius * (1 + 1e-12))));
+  if (nx == nx_ && ny == ny_) return;
+  nx_ = nx;
+  ny_ = ny;
   // A periodic direction with fewer than 3 cells would visit a cell twice.
   if (box_.periodic_x && nx_ < 3)
     throw std::invalid_argument("periodic length in x (" + std::to_string(box_.lx()) +
                                 " m) must be at least 3 kernel supports (" +
-                                std::to_string(3 * support) + " m)");
+                                std::to_string(3 * support_) + " m)");
   if (box_.periodic_y && ny_ < 3)
     throw std::invalid_argument("periodic length in y (" + std::to_string(box_.ly()) +
                                 " m) must be at least 3 kernel supports (" +
-                                std::to_string(3 * support) + " m)");
+                                std::to_string(3 * support_) + " m)");
   cell_w_ = box_.lx() / nx_;
   cell_h_ = box_.ly() / ny_;
   // Each cell's 3x3 block, row by row, as runs of consecutive cells. A cell
   // reached across a periodic side gets that side's shift: r_a - r_b is then
   // off by exactly one length, and adding it back gives the minimum image
   // bit for bit (d - L nearbyint(d / L) with nearbyint(d / L) = -1, 0 or 1).
+  runs_.clear();
   run_start_.assign(1, 0);
   for (int cy = 0; cy < ny_; ++cy)
     for (int cx = 0; cx < nx_; ++cx) {
@@ -158,16 +166,11 @@ size_t NeighborGrid::bytes() const {
 }
 
 double NeighborGrid::adapted_skin(double d) const {
-  const double lo = std::min(policy_.min_fraction * support_, max_skin_);
   if (!(d > 0)) return skin_;  // nothing moved: keep the skin
-  // Root of 2 s^2 (1 + s) = q (increasing in s) by bisection, in supports.
+  // The positive root of 2 s^2 + q s - q = 0, in supports (see Skin).
   const double q = 2.0 * policy_.rebuild_cost * d / support_;
-  double a = 0, b = max_skin_ / support_;
-  for (int i = 0; i < 60; ++i) {
-    const double m = 0.5 * (a + b);
-    (2 * m * m * (1 + m) < q ? a : b) = m;
-  }
-  return std::clamp(b * support_, lo, max_skin_);
+  const double s = 0.25 * (std::sqrt(q * q + 8.0 * q) - q);
+  return std::clamp(s * support_, std::min(policy_.min_fraction * support_, max_skin_), max_skin_);
 }
 
 void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
@@ -184,6 +187,7 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
   if (policy_.adaptive) {
     skin_ = adapted_skin(std::sqrt(moved2) / calls_since_build_);
     support2_ = (support_ + skin_) * (support_ + skin_);
+    size_cells();
   }
   build(x, y, fluid);
 }

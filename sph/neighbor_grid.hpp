@@ -1,13 +1,19 @@
 // Cell-linked list: particles binned into square cells no smaller than the
-// kernel support, so all neighbours of a particle lie in its 3x3 block of
-// cells. build() sorts particles into cells (counting sort, O(N)) and then
-// records each particle's neighbours within the support once, so the
-// density, boundary and force passes walk short lists instead of testing
-// every candidate in nine cells three times. Lists reach `support + skin`
-// (Verlet lists) and update() rebuilds them only once some particle has moved
-// more than skin/2: pairs listed beyond the support add exact zeros, since
-// the kernels vanish there. No allocation once sizes settle.
-// (Verlet lists: Verlet 1967, docs/references.md.)
+// list radius, so all neighbours of a particle lie in its 3x3 block of
+// cells. build() sorts particles into cells (counting sort, O(N), stable,
+// on all threads) and then records each particle's neighbours within the
+// support once, so the density, boundary and force passes walk short lists
+// instead of testing every candidate in nine cells three times. Lists reach
+// `support + skin` (Verlet lists) and update() rebuilds them only once some
+// particle has moved more than skin/2: pairs listed beyond the support add
+// exact zeros, since the kernels vanish there. No allocation once sizes
+// settle. (Verlet lists: Verlet 1967, docs/references.md.)
+//
+// A rebuild costs a fraction of a step (docs/performance.md): the cells of a
+// block that sit side by side in the sorted order are scanned as one run of
+// contiguous positions with one periodic shift (no minimum-image rounding
+// per candidate), and the distance test and the packing of accepted indices
+// run sixteen candidates at a time where AVX-512 is available.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -56,18 +62,20 @@ class NeighborGrid {
  public:
   // The skin: fixed at `fraction * support` (the default), or chosen at every
   // rebuild update() triggers from the largest displacement per update()
-  // call since the previous build (adaptive), between `min_fraction` and
-  // `max_fraction` of the support. The adaptive skin minimises the modelled
-  // cost per call, (1 + s)^2 for the pair work of lists reaching (1 + s)
-  // supports plus `rebuild_cost` / (calls between rebuilds), a rebuild
-  // coming once the fastest particle has moved s/2 supports: 2 s^2 (1 + s)
-  // = 2 rebuild_cost d / support, d the displacement per call. It depends on
-  // the positions only, so it is the same on any thread count.
+  // call since the previous build, d (adaptive), between `min_fraction` and
+  // `max_fraction` of the support, the cells following it. With a skin of s
+  // supports a call costs about (1 + s)^2 (lists and cells reach 1 + s
+  // supports) times 1 + rebuild_cost / (calls between rebuilds), a rebuild
+  // coming once the fastest particle has moved s/2 supports; the minimum is
+  // at 2 s^2 + q s - q = 0, q = 2 rebuild_cost d / support. A function of
+  // the positions only, so the same on any thread count; a run resumed from
+  // a checkpoint starts from `fraction` again, so it is not bit-identical to
+  // the uninterrupted one in adaptive mode.
   struct Skin {
     double fraction = 0.1;      // the fixed skin, the adaptive one's start [supports]
     bool adaptive = false;
-    double min_fraction = 0.01;  // adaptive bounds [supports]; cells are sized for
-    double max_fraction = 0.3;   // the largest
+    double min_fraction = 0.01;  // adaptive bounds [supports]
+    double max_fraction = 0.3;
     double rebuild_cost = 0.25;  // one rebuild / the work between two update() calls
   };
 
@@ -154,7 +162,7 @@ class NeighborGrid {
   int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
   long calls_since_build_ = 0;        // update() calls since the last build
-  int nx_, ny_;
+  int nx_ = 0, ny_ = 0;
   double cell_w_, cell_h_;
   std::vector<Run> runs_;       // each cell's block, cell c's at [run_start_[c], run_start_[c+1])
   std::vector<int> run_start_;
@@ -173,6 +181,8 @@ class NeighborGrid {
   IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
+  // Cells (and their blocks' runs) no smaller than the list radius, support + skin.
+  void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].
   double adapted_skin(double d) const;
   // The slots cell c's block covers, fluid and boundary.

@@ -222,7 +222,7 @@ TEST(NeighborGrid, AdaptiveSkinFollowsTheDisplacementPerCall) {
     }
     return grid.skin();
   };
-  const double slow = skin_after(0.001), fast = skin_after(0.05), faster = skin_after(0.5);
+  const double slow = skin_after(0.001), fast = skin_after(0.05), faster = skin_after(2.0);
   EXPECT_LT(slow, 0.1 * support);  // slow motion: a skin thinner than the fixed one
   EXPECT_LT(slow, fast);
   EXPECT_LT(fast, faster);
