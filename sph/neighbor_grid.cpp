@@ -88,17 +88,6 @@ void NeighborGrid::size_cells() {
   start_.assign(2 * static_cast<size_t>(nx_) * ny_ + 1, 0);
 }
 
-int NeighborGrid::cell_index(double x, double y) const {
-  int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
-  int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
-  // Positions are kept in the box: the modulo (a division) is rarely needed.
-  if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
-  if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
-  cx = std::clamp(cx, 0, nx_ - 1);
-  cy = std::clamp(cy, 0, ny_ - 1);
-  return cy * nx_ + cx;
-}
-
 namespace {
 
 // Slots past the last one that the list loops may read (whole blocks of 16).

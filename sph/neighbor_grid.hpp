@@ -25,7 +25,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
@@ -132,7 +134,16 @@ class NeighborGrid {
   size_t bytes() const;
 
   // The cell holding (x, y): cy * cells_x() + cx, the binning build() uses.
-  int cell_index(double x, double y) const;
+  int cell_index(double x, double y) const {
+    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
+    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
+    // Positions are kept in the box: the modulo (a division) is rarely needed.
+    if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
+    if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
+    cx = std::clamp(cx, 0, nx_ - 1);
+    cy = std::clamp(cy, 0, ny_ - 1);
+    return cy * nx_ + cx;
+  }
   int cell_count() const { return nx_ * ny_; }
 
   double support() const { return support_; }
