@@ -172,11 +172,18 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
     box_.min_image(dx, dy);
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
-  if (moved2 <= 0.25 * skin_ * skin_) return;
+  const bool stale = moved2 > 0.25 * skin_ * skin_;
   if (policy_.adaptive) {
-    skin_ = adapted_skin(std::sqrt(moved2) / calls_since_build_);
+    // Rebuilding early pays too once the best skin is under half the
+    // current one (slow flows: lists much longer than they need be); ten
+    // calls first, so the displacement per call is a fair estimate.
+    const double best = adapted_skin(std::sqrt(moved2) / calls_since_build_);
+    if (!stale && (calls_since_build_ < 10 || best >= 0.5 * skin_)) return;
+    skin_ = best;
     support2_ = (support_ + skin_) * (support_ + skin_);
     size_cells();
+  } else if (!stale) {
+    return;
   }
   build(x, y, fluid);
 }

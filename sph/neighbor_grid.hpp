@@ -65,7 +65,8 @@ class NeighborGrid {
   // The skin: fixed at `fraction * support` (the default), or chosen at every
   // rebuild update() triggers from the largest displacement per update()
   // call since the previous build, d (adaptive), between `min_fraction` and
-  // `max_fraction` of the support, the cells following it. With a skin of s
+  // `max_fraction` of the support, the cells following it; update() also
+  // rebuilds early when that choice falls under half the current skin. With a skin of s
   // supports a call costs about (1 + s)^2 (lists and cells reach 1 + s
   // supports) times 1 + rebuild_cost / (calls between rebuilds), a rebuild
   // coming once the fastest particle has moved s/2 supports; the minimum is
@@ -90,7 +91,8 @@ class NeighborGrid {
 
   // Rebuilds the lists unconditionally; `fluid` < 0 means all particles are fluid.
   void build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
-  // Rebuilds only if a particle moved more than skin/2 since the last build.
+  // Rebuilds if a particle moved more than skin/2 since the last build (or,
+  // adaptive, when a much thinner skin would pay).
   void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   long builds() const { return builds_; }
 
