@@ -13,9 +13,10 @@
 //   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
 //              rebuilt only once a particle has moved half the skin)
 //   rebuilds / step = rebuilds / steps timed
-//   one rebuild / step  = time of one forced list rebuild / time of one step
-//                         without a rebuild (the mean over the timed steps that
-//                         did not rebuild, fastest segment)
+//   one rebuild / step  = time of one forced list rebuild (the fastest of five
+//                         segments) / time of one step without a rebuild (the
+//                         mean over the timed steps that did not rebuild,
+//                         fastest segment)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run
 //                   spends rebuilding, over its time without rebuilds
 //   reorder / step      = one sort of the fluid particles by cell plus the list
@@ -209,13 +210,16 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   // Neighbour search alone: forced rebuilds of the run's own kind of lists.
   sph::NeighborGrid grid(sim.setup().box, sim.support());
   grid.build(P.x, P.y, P.fluid);
-  const auto tb = Clock::now();
-  int builds = 0;
-  while (seconds_since(tb) < 0.2 * budget_s || builds < 2) {
-    grid.build(P.x, P.y, P.fluid);
-    ++builds;
+  r.build_s = 1e300;
+  for (int segment = 0; segment < 5; ++segment) {  // the fastest of five, as the steps
+    const auto tb = Clock::now();
+    int builds = 0;
+    while (seconds_since(tb) < 0.04 * budget_s || builds < 2) {
+      grid.build(P.x, P.y, P.fluid);
+      ++builds;
+    }
+    r.build_s = std::min(r.build_s, seconds_since(tb) / builds);
   }
-  r.build_s = seconds_since(tb) / builds;
 
   // Reordering by cell, on a copy of the particles, with the rebuild it forces.
   sph::Particles copy = P;
