@@ -157,7 +157,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   std::optional<sph::NeighborGrid> replay;
   if (replay_skin) {
     replay.emplace(sim.setup().box, sim.support(), *replay_skin);
-    replay->build(P.x, P.y, P.fluid);
+    for (int k = 0; k < 2; ++k) replay->build(P.x, P.y, P.fluid);  // both row buffers sized
   }
   sph::NeighborGrid run_lists(sim.setup().box, sim.support());  // the run's kind, for its entries
   // The budget in five segments; the fastest segment's time per step is
@@ -197,7 +197,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
   if (replay) {
-    r.replay_rebuilds = replay->builds() - 1;
+    r.replay_rebuilds = replay->builds() - 2;
     r.replay_entries /= steps;
     r.run_entries /= steps;
     r.replay_s /= steps;

@@ -1,5 +1,7 @@
 #include "sph/neighbor_grid.hpp"
 
+#include "sph/simd.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -165,9 +167,28 @@ double NeighborGrid::adapted_skin(double d) const {
 void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   if (x.size() != x_built_.size() || skin_ <= 0.0 || fluid != fluid_built_) return build(x, y, fluid);
   ++calls_since_build_;
-  // The largest displacement since the build (it also sets the adaptive skin).
-  double moved2 = 0;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
+  // The largest displacement since the build (it also sets the adaptive
+  // skin): Box::min_image without branches, kLanes particles at a time.
+  namespace stdx = std::experimental;
+  using simd::Vec;
+  const double lx = box_.periodic_x ? box_.lx() : 0.0, ly = box_.periodic_y ? box_.ly() : 0.0;
+  const Eigen::Index n = x.size();
+  Vec most = 0.0;
+  Eigen::Index i = 0;
+  for (; i + simd::kLanes <= n; i += simd::kLanes) {
+    Vec dx = Vec(&x[i], stdx::element_aligned) - Vec(&x_built_[i], stdx::element_aligned);
+    Vec dy = Vec(&y[i], stdx::element_aligned) - Vec(&y_built_[i], stdx::element_aligned);
+    Vec sx = 0.0, sy = 0.0;
+    stdx::where(dx > 0.5 * lx, sx) = lx;
+    stdx::where(dx < -0.5 * lx, sx) = -lx;
+    stdx::where(dy > 0.5 * ly, sy) = ly;
+    stdx::where(dy < -0.5 * ly, sy) = -ly;
+    dx -= sx;
+    dy -= sy;
+    most = stdx::max(most, dx * dx + dy * dy);
+  }
+  double moved2 = stdx::hmax(most);
+  for (; i < n; ++i) {
     double dx = x[i] - x_built_[i], dy = y[i] - y_built_[i];
     box_.min_image(dx, dy);
     moved2 = std::max(moved2, dx * dx + dy * dy);
@@ -190,6 +211,7 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
 
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
+  const size_t previous = pair_count();  // sizes the row buffers at once, not by doubling
   fluid_built_ = fluid;
   if (fluid < 0 || fluid > n) fluid = n;
   ++builds_;
@@ -268,6 +290,8 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const int* order = order_.data();
     const double r2 = support2_;
     const size_t room = static_cast<size_t>(max_candidates_) + kBlock;  // one row's most writes
+    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + room;
+    if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
     for (int a = lo; a < hi; ++a) {
       if (used + room > scratch.list.size()) scratch.list.resize((used + room) * 9 / 8 + 1024);

@@ -31,11 +31,13 @@
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace sph {
 
-// Allocator handing out 64-byte aligned storage (a cache line, an AVX-512 vector).
+// Allocator handing out 64-byte aligned storage (a cache line, an AVX-512
+// vector).
 template <class T>
 struct AlignedAllocator {
   using value_type = T;
@@ -48,6 +50,16 @@ struct AlignedAllocator {
     throw std::bad_alloc();
   }
   void deallocate(T* p, size_t) { std::free(p); }
+  // resize() leaves new elements uninitialised (every user overwrites them):
+  // no pass over fresh pages just to zero them.
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const { return true; }
   template <class U>
