@@ -36,8 +36,7 @@
 
 namespace sph {
 
-// Allocator handing out 64-byte aligned storage (a cache line, an AVX-512
-// vector).
+// Allocator handing out 64-byte aligned storage (a cache line, an AVX-512 vector).
 template <class T>
 struct AlignedAllocator {
   using value_type = T;
@@ -78,14 +77,14 @@ class NeighborGrid {
   // rebuild update() triggers from the largest displacement per update()
   // call since the previous build, d (adaptive), between `min_fraction` and
   // `max_fraction` of the support, the cells following it; update() also
-  // rebuilds early when that choice falls under half the current skin. With a skin of s
-  // supports a call costs about (1 + s)^2 (lists and cells reach 1 + s
-  // supports) times 1 + rebuild_cost / (calls between rebuilds), a rebuild
-  // coming once the fastest particle has moved s/2 supports; the minimum is
-  // at 2 s^2 + q s - q = 0, q = 2 rebuild_cost d / support. A function of
-  // the positions only, so the same on any thread count; a run resumed from
-  // a checkpoint starts from `fraction` again, so it is not bit-identical to
-  // the uninterrupted one in adaptive mode.
+  // rebuilds early when that choice falls under half the current skin.
+  // With a skin of s supports a call costs about (1 + s)^2 (lists and cells
+  // reach 1 + s supports) times 1 + rebuild_cost / (calls between rebuilds),
+  // a rebuild coming once the fastest particle has moved s/2 supports; the
+  // minimum is at 2 s^2 + q s - q = 0, q = 2 rebuild_cost d / support. A
+  // function of the positions only, so the same on any thread count; a run
+  // resumed from a checkpoint starts from `fraction` again, so it is not
+  // bit-identical to the uninterrupted one in adaptive mode.
   struct Skin {
     double fraction = 0.1;      // the fixed skin, the adaptive one's start [supports]
     bool adaptive = false;
@@ -198,6 +197,7 @@ class NeighborGrid {
   std::vector<int> histogram_; // per thread and key: count, then first slot
   std::vector<int> order_;     // particle indices sorted by key (stable)
   std::vector<int> slot_of_;   // inverse of order_
+  int max_candidates_ = 0;     // most slots any cell's block covers, at the last build
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
@@ -212,7 +212,6 @@ class NeighborGrid {
   double adapted_skin(double d) const;
   // The slots cell c's block covers, fluid and boundary.
   int candidates(int c) const;
-  int max_candidates_ = 0;      // most slots any cell's block covers, at the last build
 };
 
 }  // namespace sph
