@@ -31,7 +31,7 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
 }
 
 NeighborGrid::NeighborGrid(const Box& bounds, double support, Skin skin)
-    : box_(bounds), policy_(skin), support_(support) {
+    : box_(bounds), image_(bounds), policy_(skin), support_(support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
   max_skin_ = (skin.adaptive ? std::max(skin.max_fraction, skin.fraction) : skin.fraction) * support;
   if (box_.periodic_x) max_skin_ = std::min(max_skin_, box_.lx() / 3.0 - support);
@@ -60,10 +60,7 @@ void NeighborGrid::size_cells() {
                                 std::to_string(3 * support_) + " m)");
   cell_w_ = box_.lx() / nx_;
   cell_h_ = box_.ly() / ny_;
-  // Each cell's 3x3 block, row by row, as runs of consecutive cells. A cell
-  // reached across a periodic side gets that side's shift: r_a - r_b is then
-  // off by exactly one length, and adding it back gives the minimum image
-  // bit for bit (d - L nearbyint(d / L) with nearbyint(d / L) = -1, 0 or 1).
+  // Each cell's 3x3 block, row by row, as runs of consecutive cells.
   runs_.clear();
   run_start_.assign(1, 0);
   for (int cy = 0; cy < ny_; ++cy)
@@ -72,18 +69,14 @@ void NeighborGrid::size_cells() {
       for (int oy = -1; oy <= 1; ++oy)
         for (int ox = -1; ox <= 1; ++ox) {
           int ix = cx + ox, iy = cy + oy;
-          double sx = 0, sy = 0;
-          if (box_.periodic_x && ix < 0) ix += nx_, sx = box_.lx();
-          if (box_.periodic_x && ix >= nx_) ix -= nx_, sx = -box_.lx();
-          if (box_.periodic_y && iy < 0) iy += ny_, sy = box_.ly();
-          if (box_.periodic_y && iy >= ny_) iy -= ny_, sy = -box_.ly();
+          if (box_.periodic_x) ix = (ix + nx_) % nx_;
+          if (box_.periodic_y) iy = (iy + ny_) % ny_;
           if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) continue;
           const int c = iy * nx_ + ix;
-          if (runs_.size() > first_run && runs_.back().last + 1 == c && runs_.back().sx == sx &&
-              runs_.back().sy == sy)
+          if (runs_.size() > first_run && runs_.back().last + 1 == c)
             runs_.back().last = c;
           else
-            runs_.push_back({c, c, sx, sy});
+            runs_.push_back({c, c});
         }
       run_start_.push_back(static_cast<int>(runs_.size()));
     }
@@ -96,22 +89,31 @@ namespace {
 constexpr int kBlock = 16;
 
 // Writes order[s] for the slots s in [s0, s1) whose positions lie within
-// r2 of (xa, ya) under the shift (sx, sy), but slot `self`, to out[n...],
+// r2 of (xa, ya) under the minimum image, but slot `self`, to out[n...],
 // and returns the new n. Reads up to kBlock - 1 slots past s1 and writes up
 // to kBlock entries past the new n.
 [[gnu::always_inline]] inline size_t append_within(const double* xs, const double* ys, const int* order,
-                                                   int s0, int s1, double xa, double ya, double sx,
-                                                   double sy, double r2, int self, int* out, size_t n) {
+                                                   int s0, int s1, double xa, double ya,
+                                                   const PeriodicImage& image, double r2, int self,
+                                                   int* out, size_t n) {
 #ifdef __AVX512F__
   // Sixteen candidates at a time: the distance test gives a mask, and a
   // compress packs the accepted indices into one store.
   const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
-  const __m512d vsx = _mm512_set1_pd(sx), vsy = _mm512_set1_pd(sy), vr2 = _mm512_set1_pd(r2);
+  const __m512d vlx = _mm512_set1_pd(image.lx), vix = _mm512_set1_pd(image.inv_lx);
+  const __m512d vly = _mm512_set1_pd(image.ly), viy = _mm512_set1_pd(image.inv_ly);
+  const __m512d vr2 = _mm512_set1_pd(r2);
+  // PeriodicImage::apply: d - L nearbyint(d / L), lane by lane.
+  const auto image_of = [](__m512d d, __m512d l, __m512d inv) {
+    const __m512d k = _mm512_maskz_roundscale_pd(0xff, _mm512_mul_pd(d, inv),
+                                                 _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    return _mm512_sub_pd(d, _mm512_mul_pd(l, k));
+  };
   for (int s = s0; s < s1; s += kBlock) {
-    const __m512d dx0 = _mm512_add_pd(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s)), vsx);
-    const __m512d dx1 = _mm512_add_pd(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s + 8)), vsx);
-    const __m512d dy0 = _mm512_add_pd(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s)), vsy);
-    const __m512d dy1 = _mm512_add_pd(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s + 8)), vsy);
+    const __m512d dx0 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s)), vlx, vix);
+    const __m512d dx1 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s + 8)), vlx, vix);
+    const __m512d dy0 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s)), vly, viy);
+    const __m512d dy1 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s + 8)), vly, viy);
     const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
     const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
     unsigned keep = k0 | static_cast<unsigned>(k1) << 8;
@@ -125,7 +127,8 @@ constexpr int kBlock = 16;
   // Branch-free appends: every candidate is written, and the end advances
   // only for accepted ones (about a third), which a branch would mispredict.
   for (int s = s0; s < s1; ++s) {
-    const double dx = (xa - xs[s]) + sx, dy = (ya - ys[s]) + sy;
+    double dx = xa - xs[s], dy = ya - ys[s];
+    image.apply(dx, dy);
     out[n] = order[s];
     n += (dx * dx + dy * dy < r2) & (s != self);
   }
@@ -302,13 +305,13 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       const Run* r0 = runs_.data() + run_start_[cell];
       const Run* r1 = runs_.data() + run_start_[cell + 1];
       for (const Run* r = r0; r != r1; ++r)
-        used = append_within(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, r->sx, r->sy,
-                             r2, self, out, used);
+        used = append_within(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, image_, r2,
+                             self, out, used);
       list_split_[a] = used;  // block-local for now
       if (a < fluid)
         for (const Run* r = r0; r != r1; ++r)
           used = append_within(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa,
-                               ya, r->sx, r->sy, r2, -1, out, used);
+                               ya, image_, r2, -1, out, used);
       list_start_[a + 1] = used;
     }
     scratch.used = used;

@@ -11,9 +11,8 @@
 //
 // A rebuild costs a fraction of a step (docs/performance.md): the cells of a
 // block that sit side by side in the sorted order are scanned as one run of
-// contiguous positions with one periodic shift (no minimum-image rounding
-// per candidate), and the distance test and the packing of accepted indices
-// run sixteen candidates at a time where AVX-512 is available.
+// contiguous positions, and the distance test and the packing of accepted
+// indices run sixteen candidates at a time where AVX-512 is available.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -166,12 +165,10 @@ class NeighborGrid {
   int cells_y() const { return ny_; }
 
  private:
-  // Consecutive cells [first, last] of one cell's 3x3 block that sit in
-  // consecutive slots of the sorted order and share one periodic shift:
-  // r_a - r_b + (sx, sy) is the minimum image for every b in them.
+  // Consecutive cells [first, last] of one cell's 3x3 block: their
+  // particles sit in consecutive slots of the sorted order.
   struct Run {
     int first, last;
-    double sx, sy;
   };
   using IntList = std::vector<int, AlignedAllocator<int>>;
   struct ThreadScratch {
@@ -180,6 +177,7 @@ class NeighborGrid {
   };
 
   Box box_;
+  PeriodicImage image_;
   Skin policy_;
   double support_, skin_, max_skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build

@@ -161,6 +161,7 @@ void check_rows(bool periodic_x, bool periodic_y) {
   x[5] = x[4]; y[5] = y[4];  // coincident particles list each other
   x[fluid + 1] = x[3]; y[fluid + 1] = y[3];
   x[6] = box.x0; y[6] = box.y0;  // on the box's lower edges
+  x[7] = box.x1; y[8] = box.y1;  // on its upper edges: the next image along periodic sides
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     sph::NeighborGrid grid(box, 0.23);
