@@ -112,35 +112,44 @@ TEST(Box, ArrayWrapMatchesScalarWrapWithinOneLength) {
 namespace {
 
 // Each row by its definition: the particles b != a within the list radius,
-// fluid ones first, then (fluid a only) boundary ones, each part walking
-// a's 3x3 block of cells row by row, left to right, and a cell by index.
+// fluid ones first, then (fluid a only) boundary ones, each part sorted by
+// the place of b's cell in a's 3x3 block (row by row, left to right), then
+// by index.
 std::vector<std::vector<int>> reference_rows(const sph::Box& box, const sph::NeighborGrid& grid,
                                              const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
                                              int fluid, std::vector<int>& splits) {
   const int n = static_cast<int>(x.size()), nx = grid.cells_x(), ny = grid.cells_y();
-  std::vector<std::vector<int>> in_cell(grid.cell_count());
-  for (int b = 0; b < n; ++b) in_cell[grid.cell_index(x[b], y[b])].push_back(b);
   const sph::PeriodicImage image(box);
   const double radius = grid.support() + grid.skin();
+  // Offset of cell index b from a along one axis, across a periodic side
+  // if need be; 2 when b is outside a's block.
+  auto offset = [](int a, int b, int cells, bool periodic) {
+    int d = b - a;
+    if (periodic && d > 1) d -= cells;
+    if (periodic && d < -1) d += cells;
+    return std::abs(d) <= 1 ? d : 2;
+  };
+  std::vector<int> cell(n);
+  for (int b = 0; b < n; ++b) cell[b] = grid.cell_index(x[b], y[b]);
   std::vector<std::vector<int>> rows(n);
   splits.assign(n, 0);
   for (int a = 0; a < n; ++a) {
-    const int c = grid.cell_index(x[a], y[a]), cx = c % nx, cy = c / nx;
-    for (int part = 0; part < (a < fluid ? 2 : 1); ++part) {
-      for (int oy = -1; oy <= 1; ++oy)
-        for (int ox = -1; ox <= 1; ++ox) {
-          int ix = cx + ox, iy = cy + oy;
-          if (box.periodic_x) ix = (ix + nx) % nx;
-          if (box.periodic_y) iy = (iy + ny) % ny;
-          if (ix < 0 || ix >= nx || iy < 0 || iy >= ny) continue;
-          for (int b : in_cell[iy * nx + ix]) {
-            if (b == a || (b >= fluid) != (part == 1)) continue;
-            double dx = x[a] - x[b], dy = y[a] - y[b];
-            image.apply(dx, dy);
-            if (dx * dx + dy * dy < radius * radius) rows[a].push_back(b);
-          }
-        }
-      if (part == 0) splits[a] = static_cast<int>(rows[a].size());
+    const int ca = cell[a];
+    std::vector<std::pair<long, int>> part[2];  // (place in the block, b)
+    for (int b = 0; b < n; ++b) {
+      if (b == a || (a >= fluid && b >= fluid)) continue;
+      const int cb = cell[b];
+      const int ox = offset(ca % nx, cb % nx, nx, box.periodic_x);
+      const int oy = offset(ca / nx, cb / nx, ny, box.periodic_y);
+      if (ox == 2 || oy == 2) continue;
+      double dx = x[a] - x[b], dy = y[a] - y[b];
+      image.apply(dx, dy);
+      if (dx * dx + dy * dy < radius * radius) part[b >= fluid].push_back({3 * (oy + 1) + ox + 1, b});
+    }
+    for (auto& p : part) {
+      std::sort(p.begin(), p.end());
+      for (const auto& [place, b] : p) rows[a].push_back(b);
+      if (&p == &part[0]) splits[a] = static_cast<int>(rows[a].size());
     }
   }
   return rows;
