@@ -1,13 +1,18 @@
 // Cell-linked list: particles binned into square cells no smaller than the
-// kernel support, so all neighbours of a particle lie in its 3x3 block of
-// cells. build() sorts particles into cells (counting sort, O(N)) and then
-// records each particle's neighbours within the support once, so the
-// density, boundary and force passes walk short lists instead of testing
-// every candidate in nine cells three times. Lists reach `support + skin`
-// (Verlet lists) and update() rebuilds them only once some particle has moved
-// more than skin/2: pairs listed beyond the support add exact zeros, since
-// the kernels vanish there. No allocation once sizes settle.
-// (Verlet lists: Verlet 1967, docs/references.md.)
+// list radius, so all neighbours of a particle lie in its 3x3 block of
+// cells. build() sorts particles into cells (counting sort, O(N), stable,
+// on all threads) and then records each particle's neighbours within the
+// support once, so the density, boundary and force passes walk short lists
+// instead of testing every candidate in nine cells three times. Lists reach
+// `support + skin` (Verlet lists) and update() rebuilds them only once some
+// particle has moved more than skin/2: pairs listed beyond the support add
+// exact zeros, since the kernels vanish there. No allocation once sizes
+// settle. (Verlet lists: Verlet 1967, docs/references.md.)
+//
+// A rebuild costs a fraction of a step (docs/performance.md): the cells of a
+// block that sit side by side in the sorted order are scanned as one run of
+// contiguous positions, and the distance test and the packing of accepted
+// indices run sixteen candidates at a time where AVX-512 is available.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -19,10 +24,13 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -40,6 +48,16 @@ struct AlignedAllocator {
     throw std::bad_alloc();
   }
   void deallocate(T* p, size_t) { std::free(p); }
+  // resize() leaves new elements uninitialised (every user overwrites them):
+  // no pass over fresh pages just to zero them.
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const { return true; }
   template <class U>
@@ -54,14 +72,37 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
 
 class NeighborGrid {
  public:
+  // The skin: fixed at `fraction * support` (the default), or chosen at every
+  // rebuild update() triggers from the largest displacement per update()
+  // call since the previous build, d (adaptive), between `min_fraction` and
+  // `max_fraction` of the support, the cells following it; update() also
+  // rebuilds early when that choice falls under half the current skin.
+  // With a skin of s supports a call costs about (1 + s)^2 (lists and cells
+  // reach 1 + s supports) times 1 + rebuild_cost / (calls between rebuilds),
+  // a rebuild coming once the fastest particle has moved s/2 supports; the
+  // minimum is at 2 s^2 + q s - q = 0, q = 2 rebuild_cost d / support. A
+  // function of the positions only, so the same on any thread count; a run
+  // resumed from a checkpoint starts from `fraction` again, so it is not
+  // bit-identical to the uninterrupted one in adaptive mode.
+  struct Skin {
+    double fraction = 0.1;      // the fixed skin, the adaptive one's start [supports]
+    bool adaptive = false;
+    double min_fraction = 0.01;  // adaptive bounds [supports]
+    double max_fraction = 0.3;
+    double rebuild_cost = 0.25;  // one rebuild / the work between two update() calls
+  };
+
   // `bounds` must contain every particle along non-periodic directions.
-  // The skin is `skin_fraction * support`, reduced (to zero if need be) so a
-  // periodic side still holds three cells.
-  NeighborGrid(const Box& bounds, double support, double skin_fraction = 0.1);
+  // Skins are reduced (to zero if need be) so a periodic side still holds
+  // three cells.
+  NeighborGrid(const Box& bounds, double support, Skin skin);
+  NeighborGrid(const Box& bounds, double support, double skin_fraction = 0.1)
+      : NeighborGrid(bounds, support, Skin{skin_fraction}) {}
 
   // Rebuilds the lists unconditionally; `fluid` < 0 means all particles are fluid.
   void build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
-  // Rebuilds only if a particle moved more than skin/2 since the last build.
+  // Rebuilds if a particle moved more than skin/2 since the last build (or,
+  // adaptive, when a much thinner skin would pay).
   void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   long builds() const { return builds_; }
 
@@ -72,7 +113,8 @@ class NeighborGrid {
 
   // Particle a's row: indices [begin, fluid_end) are fluid neighbours,
   // [fluid_end, end) boundary neighbours, each part in a fixed order (so sums
-  // do not depend on the thread count).
+  // do not depend on the thread count): the 3x3 block of cells around a's
+  // cell row by row (bottom to top, left to right), within a cell by index.
   struct Row {
     const int* begin;
     const int* fluid_end;
@@ -104,43 +146,70 @@ class NeighborGrid {
   size_t bytes() const;
 
   // The cell holding (x, y): cy * cells_x() + cx, the binning build() uses.
-  int cell_index(double x, double y) const;
+  int cell_index(double x, double y) const {
+    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
+    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
+    // Positions are kept in the box: the modulo (a division) is rarely needed.
+    if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
+    if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
+    cx = std::clamp(cx, 0, nx_ - 1);
+    cy = std::clamp(cy, 0, ny_ - 1);
+    return cy * nx_ + cx;
+  }
   int cell_count() const { return nx_ * ny_; }
 
   double support() const { return support_; }
+  // The skin of the current lists [m].
   double skin() const { return skin_; }
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
 
  private:
+  // Consecutive cells [first, last] of one cell's 3x3 block: their
+  // particles sit in consecutive slots of the sorted order.
+  struct Run {
+    int first, last;
+  };
+  using IntList = std::vector<int, AlignedAllocator<int>>;
+  struct ThreadScratch {
+    IntList list;     // this thread's rows; kept between builds
+    size_t used = 0;  // entries of `list` the last build wrote
+  };
+
   Box box_;
   PeriodicImage image_;
-  double support_, skin_, support2_;  // support2_: (support + skin)^2, the list radius
+  Skin policy_;
+  double support_, skin_, max_skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
   int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
-  int nx_, ny_;
+  long calls_since_build_ = 0;        // update() calls since the last build
+  int nx_ = 0, ny_ = 0;
   double cell_w_, cell_h_;
-  std::vector<int> stencil_;   // 9 neighbour cells per cell, -1 outside
-  std::vector<int> cell_of_;   // cell of each particle
-  std::vector<int> start_;     // first slot of each cell in order_, size cells+1
-  std::vector<int> order_;     // particle indices sorted by cell
+  std::vector<Run> runs_;       // each cell's block, cell c's at [run_start_[c], run_start_[c+1])
+  std::vector<int> run_start_;
+  // Sort keys: cell for fluid particles, cell_count() + cell for boundary
+  // ones, so each cell's fluid and boundary particles form two slot ranges.
+  std::vector<int> key_of_;    // key of each particle
+  std::vector<int> start_;     // first slot of each key in order_, size 2 cells + 1
+  std::vector<int> histogram_; // per thread and key: count, then first slot
+  std::vector<int> order_;     // particle indices sorted by key (stable)
+  std::vector<int> slot_of_;   // inverse of order_
+  int max_candidates_ = 0;     // most slots any cell's block covers, at the last build
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
-  // list_start_[a+1]), its boundary part from list_split_[a]. Each thread
-  // fills its own block first. 64-byte aligned: a cache line, an AVX-512
-  // vector.
+  // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
+  // aligned: a cache line, an AVX-512 vector.
   std::vector<size_t> list_start_, list_split_;
-  std::vector<int, AlignedAllocator<int>> list_;
-  struct ThreadScratch {
-    std::vector<int> list, boundary, dropped;  // kept between builds: no allocation once sized
-  };
+  IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
-  // Appends the particles b != a within the list radius to `fluid_out`
-  // (b < fluid) or `boundary_out` (b >= fluid), in cell-stencil order.
-  void append_candidates(int a, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid,
-                         std::vector<int>& fluid_out, std::vector<int>& boundary_out) const;
+  // Cells (and their blocks' runs) no smaller than the list radius, support + skin.
+  void size_cells();
+  // The adaptive skin for a largest displacement per update() call of `d` [m].
+  double adapted_skin(double d) const;
+  // The slots cell c's block covers, fluid and boundary.
+  int candidates(int c) const;
 };
 
 }  // namespace sph
