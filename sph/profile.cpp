@@ -7,6 +7,12 @@ namespace sph {
 
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,
                     double y_hi, int bins) {
+  return bin_line_profile(n, n, nullptr, y, u, kind, 0.0, 0.0, y_lo, y_hi, bins);
+}
+
+Profile bin_line_profile(int n, int fluid, const double* x, const double* y, const double* u,
+                         const int8_t* kind, double x_line, double half_width, double y_lo,
+                         double y_hi, int bins, const std::function<double(double, double)>& exact_u) {
   Profile p;
   p.y.assign(bins, 0.0);
   p.u.assign(bins, 0.0);
@@ -14,19 +20,18 @@ Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind,
   p.count.assign(bins, 0);
   const double scale = bins / (y_hi - y_lo);
   for (int i = 0; i < n; ++i) {
-    if (kind && kind[i] != 0) continue;
+    if ((kind ? kind[i] != 0 : i >= fluid) || (x && std::abs(x[i] - x_line) >= half_width)) continue;
     const int b = std::clamp(static_cast<int>(std::floor((y[i] - y_lo) * scale)), 0, bins - 1);
     p.y[b] += y[i];
     p.u[b] += u[i];
+    if (exact_u) p.u_exact[b] += exact_u(x[i], y[i]);
     ++p.count[b];
   }
   for (int b = 0; b < bins; ++b) {
-    if (p.count[b] > 0) {
-      p.y[b] /= p.count[b];
-      p.u[b] /= p.count[b];
-    } else {
-      p.y[b] = y_lo + (b + 0.5) / scale;
-    }
+    const double k = std::max(p.count[b], 1);
+    p.y[b] = p.count[b] ? p.y[b] / k : y_lo + (b + 0.5) / scale;
+    p.u[b] /= k;
+    p.u_exact[b] /= k;
   }
   return p;
 }

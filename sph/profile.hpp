@@ -29,6 +29,16 @@ struct ProfileErrors {
 Profile bin_profile(int n, const double* y, const double* u, const int8_t* kind, double y_lo,
                     double y_hi, int bins);
 
+// u(y) on the vertical line x = x_line: the fluid particles (kind == 0, or
+// [0, fluid) when kind is null) within half_width of it (all of them when x
+// is null), binned by y into
+// `bins` bins over [y_lo, y_hi]. With exact_u, a bin's u_exact is the mean of
+// exact_u(x, y) at its particles; otherwise zero. Empty bins keep their centre.
+Profile bin_line_profile(int n, int fluid, const double* x, const double* y, const double* u,
+                         const int8_t* kind, double x_line, double half_width, double y_lo,
+                         double y_hi, int bins,
+                         const std::function<double(double x, double y)>& exact_u = nullptr);
+
 // Fills profile.u_exact from the exact u at each bin's mean y.
 void apply_exact(Profile& profile, const std::function<double(double y)>& exact_u);
 

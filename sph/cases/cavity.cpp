@@ -106,24 +106,9 @@ class Cavity final : public Case {
     const double dx = L / bins;
     const bool ghia = std::abs(V0 * L / c.fluid.nu - ghia_1982::kReynolds) < 1e-6 * ghia_1982::kReynolds;
     Measures m;
-    Profile prof;
-    prof.y.assign(bins, 0.0);
-    prof.u.assign(bins, 0.0);
-    prof.u_exact.assign(bins, 0.0);
-    prof.count.assign(bins, 0);
-    for (int i = 0; i < f.n; ++i) {
-      if (!f.is_fluid(i) || std::abs(f.x[i] - 0.5 * L) >= dx) continue;
-      const int b = std::clamp(static_cast<int>(std::floor(f.y[i] / dx)), 0, bins - 1);
-      prof.y[b] += f.y[i];
-      prof.u[b] += f.u[i];
-      ++prof.count[b];
-    }
-    for (int b = 0; b < bins; ++b) {
-      const double k = std::max(prof.count[b], 1);
-      prof.y[b] = prof.count[b] ? prof.y[b] / k : (b + 0.5) * dx;
-      prof.u[b] /= k;
-      if (ghia) prof.u_exact[b] = V0 * ghia_1982::interpolate(ghia_1982::kU, prof.y[b] / L);
-    }
+    Profile prof = bin_line_profile(f.n, f.fluid, f.x, f.y, f.u, f.kind, 0.5 * L, dx, 0.0, L, bins);
+    if (ghia)
+      for (int b = 0; b < bins; ++b) prof.u_exact[b] = V0 * ghia_1982::interpolate(ghia_1982::kU, prof.y[b] / L);
     m.profile = std::move(prof);
     m.has_exact = ghia;
     const double h = dx;  // the interpolation (49) smooths over h = dx, whatever the run's h

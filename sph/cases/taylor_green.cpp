@@ -109,33 +109,18 @@ class TaylorGreen final : public Case {
       }
     p_mean /= std::max(count, 1);
     double l1_v = 0, l1_p = 0;
-    // u(y) on the line x = L/2: particles within dx of it, binned by y; the
-    // exact value of a bin is the mean of the exact u at its particles.
-    const int bins = c.geometry.particles_across;
-    const double dx = L / bins;
-    Profile prof;
-    prof.y.assign(bins, 0.0);
-    prof.u.assign(bins, 0.0);
-    prof.u_exact.assign(bins, 0.0);
-    prof.count.assign(bins, 0);
     for (int i = 0; i < f.n; ++i) {
       if (!f.is_fluid(i)) continue;
       const double x = f.x[i], y = f.y[i];
       l1_v += std::hypot(f.u[i] - vortex.u(x, y, t), f.v[i] - vortex.v(x, y, t));
       l1_p += std::abs(f.p[i] - p_mean - vortex.p(x, y, t));
-      if (std::abs(x - 0.5 * L) >= dx) continue;
-      const int b = std::clamp(static_cast<int>(std::floor(y / dx)), 0, bins - 1);
-      prof.y[b] += y;
-      prof.u[b] += f.u[i];
-      prof.u_exact[b] += vortex.u(x, y, t);
-      ++prof.count[b];
     }
-    for (int b = 0; b < bins; ++b) {
-      const double k = std::max(prof.count[b], 1);
-      prof.y[b] = prof.count[b] ? prof.y[b] / k : (b + 0.5) * dx;
-      prof.u[b] /= k;
-      prof.u_exact[b] /= k;
-    }
+    // u(y) on the line x = L/2: particles within dx of it, binned by y; the
+    // exact value of a bin is the mean of the exact u at its particles.
+    const int bins = c.geometry.particles_across;
+    const double dx = L / bins;
+    Profile prof = bin_line_profile(f.n, f.fluid, f.x, f.y, f.u, f.kind, 0.5 * L, dx, 0.0, L, bins,
+                                    [&](double x, double y) { return vortex.u(x, y, t); });
     Measures m;
     m.profile = std::move(prof);
     m.has_exact = true;

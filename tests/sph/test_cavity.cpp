@@ -38,7 +38,9 @@ TEST(Cavity, FluidSquareInsideAFrameOfWallsWhoseTopIsTheLid) {
   for (int b = P.fluid; b < P.size(); ++b) {
     const int solid = P.solid[b - P.fluid];
     EXPECT_EQ(P.u[b], 0.0);  // wall particles never move, the lid included
-    if (P.y[b] > 1.0) EXPECT_EQ(solid, 0);
+    if (P.y[b] > 1.0) {
+      EXPECT_EQ(solid, 0);
+    }
     EXPECT_EQ(s.solids[solid].vx, solid == 0 ? 1.0 : 0.0);
   }
   EXPECT_FALSE(s.box.periodic_x || s.box.periodic_y);
