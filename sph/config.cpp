@@ -30,7 +30,8 @@ SPH_ENUM_NAMES(EosKind, {"absolute", EosKind::Absolute}, {"relative", EosKind::R
 SPH_ENUM_NAMES(IntegratorKind, {"midpoint", IntegratorKind::Midpoint},
                {"leapfrog", IntegratorKind::Leapfrog})
 SPH_ENUM_NAMES(RegularisationKind, {"none", RegularisationKind::None},
-               {"shifting", RegularisationKind::Shifting})
+               {"shifting", RegularisationKind::Shifting},
+               {"transport_velocity", RegularisationKind::TransportVelocity})
 #undef SPH_ENUM_NAMES
 }  // namespace schema
 
@@ -109,6 +110,11 @@ double morris_sound_speed(const Config& c) {
 
 double Config::resolved_sound_speed() const {
   return sph.sound_speed ? *sph.sound_speed : sph.sound_speed_factor * morris_sound_speed(*this);
+}
+
+double Config::resolved_transport_pressure() const {
+  const double c = resolved_sound_speed();
+  return sph.transport_pressure ? *sph.transport_pressure : fluid.rho0 * c * c;
 }
 
 }  // namespace sph

@@ -34,7 +34,7 @@ enum class WallKind { Morris, Adami };
 enum class LatticeKind { Square, Hexagonal };
 enum class EosKind { Absolute, Relative };
 enum class IntegratorKind { Midpoint, Leapfrog };
-enum class RegularisationKind { None, Shifting };
+enum class RegularisationKind { None, Shifting, TransportVelocity };
 
 }  // namespace sph
 
@@ -135,9 +135,11 @@ struct SphConfig {
   EosKind eos = EosKind::Absolute;    // absolute: p = c^2 rho; relative: c^2 (rho - rho0) + p_b
   double background_pressure = 0.0;   // p_b of the relative EOS [Pa]
   int reorder_every = 1000;           // sort fluid particles by cell every N steps; 0 = never [-]
-  // none, or shifting: particles move down the concentration gradient (sph/shifting.hpp)
+  // none, shifting: particles move down the concentration gradient (sph/shifting.hpp), or
+  // transport_velocity: particles move with v + (dt/2) a_b (sph/transport_velocity.hpp)
   RegularisationKind regularisation = RegularisationKind::None;
   double shifting_coefficient = 2.0;  // A in D = A h |v| dt [-]
+  std::optional<double> transport_pressure;  // p_b of a_b [Pa]; absent: rho0 c^2
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);
     v.field("sound_speed", sound_speed, positive());
@@ -154,6 +156,7 @@ struct SphConfig {
     v.field("reorder_every", reorder_every, non_negative());
     v.choice("regularisation", regularisation);
     v.field("shifting_coefficient", shifting_coefficient, between(0.0, 100.0));
+    v.field("transport_pressure", transport_pressure, non_negative());
   }
 };
 
@@ -231,6 +234,9 @@ struct Config {
 
   // Sound speed in use: sound_speed if set, else Morris's rule times factor.
   double resolved_sound_speed() const;
+  // Background pressure of sph.regularisation transport_velocity:
+  // transport_pressure if set, else rho0 c^2 with the c in use.
+  double resolved_transport_pressure() const;
 };
 
 // The case's velocity scale V0 [m/s] and length scale L0 [m] (sph/case.hpp).

@@ -2,6 +2,7 @@
 
 #include "sph/kernel.hpp"
 #include "sph/pressure_gradient.hpp"
+#include "sph/transport_velocity.hpp"
 #include "sph/viscosity.hpp"
 #include "sph/walls/adami_wall.hpp"
 #include "sph/walls/morris_wall.hpp"
@@ -25,7 +26,7 @@ struct PairSums {
   double bx = 0, by = 0;  // sum_b (m_b/rho_b) grad_a W_ab, for the residual [1/m]
 };
 
-template <class Kernel, class PressureGradient, class Wall>
+template <class Kernel, class PressureGradient, class Wall, class Transport>
 class PairLoop final : public ForceEvaluator {
  public:
   PairLoop(const ForceParams& params, const Box& box, std::vector<Solid> solids)
@@ -34,6 +35,7 @@ class PairLoop final : public ForceEvaluator {
 
   double support() const override { return k_.support; }
   double kernel(double r) const override { return k_.w(r); }
+  void set_transport_step(double dt) override { tau_ = dt; }
 
   void evaluate(Particles& P, NeighborGrid& grid) override {
     grid.update(P.x, P.y, P.fluid);
@@ -46,6 +48,7 @@ class PairLoop final : public ForceEvaluator {
       set_particle_terms(P, a, P.u[a], P.v[a]);
     }
     update_boundary(P, grid);
+    if constexpr (Transport::kOn) transport_terms(P, grid);
     accelerate(P, grid);
   }
 
@@ -83,6 +86,49 @@ class PairLoop final : public ForceEvaluator {
       double seen_u, seen_v;
       Wall::update(ctx, P, grid, w, seen_u, seen_v);
       set_particle_terms(P, w, seen_u, seen_v);
+    }
+  }
+
+  // The transport velocity's offset v~ - v = (dt/2) a_b (P.tu, P.tv; zero
+  // for boundary particles, which move with their wall) and the artificial
+  // stress A = rho v (v~ - v) of every particle as the formulation's
+  // per-particle terms, one per component (sph/transport_velocity.hpp).
+  void transport_terms(Particles& P, const NeighborGrid& grid) {
+    const int nf = P.fluid, n = P.size();
+    for (Eigen::ArrayXd* a : {&qxx_, &qxy_, &qyx_, &qyy_}) a->resize(n);  // no-op once sized
+    const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *inv_rho = inv_rho_.data();
+    const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
+    const double r2_floor = 1e-12 * prm_.h * prm_.h;  // as in sum_pairs
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < nf; ++a) {
+      const NeighborGrid::Row row = grid.row(a);
+      const int* nb = row.begin;
+      const int count = static_cast<int>(row.end - row.begin);  // fluid and boundary
+      const double inv_ma = 1.0 / m[a], va = m[a] * inv_rho[a], va2_over_ma = va * va * inv_ma;
+      Vec sx = 0.0, sy = 0.0;
+      for (int k = 0; k < count; k += kLanes) {
+        const int* idx = nb + k;
+        Vec dx = x[a] - gather(x, idx), dy = y[a] - gather(y, idx);
+        image_.apply(dx, dy);
+        const Vec r = sqrt(max(dx * dx + dy * dy, Vec(r2_floor)));
+        Vec f = k_.dw(r) / r;
+        zero_past(f, count - k);
+        const Vec vb = gather(m, idx) * gather(inv_rho, idx);
+        const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb, f);
+        sx += c * dx;
+        sy += c * dy;
+      }
+      P.tu[a] = scale * reduce(sx);
+      P.tv[a] = scale * reduce(sy);
+    }
+    for (int b = nf; b < n; ++b) P.tu[b] = P.tv[b] = 0.0;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i];
+      qxx_[i] = PressureGradient::particle_term(ru * P.tu[i], ir);
+      qxy_[i] = PressureGradient::particle_term(ru * P.tv[i], ir);
+      qyx_[i] = PressureGradient::particle_term(rv * P.tu[i], ir);
+      qyy_[i] = PressureGradient::particle_term(rv * P.tv[i], ir);
     }
   }
 
@@ -131,6 +177,15 @@ class PairLoop final : public ForceEvaluator {
       rel(idx, count - k, dx, dy, du, dv);
       ax += -s * gx + visc * du;
       ay += -s * gy + visc * dv;
+      if constexpr (Transport::kOn) {
+        // div A in the formulation's shape, -A in the place of p I.
+        const double *qxx = qxx_.data(), *qxy = qxy_.data(), *qyx = qyx_.data(), *qyy = qyy_.data();
+        using PG = PressureGradient;
+        ax += PG::coefficient(qxx[a], ia, gather(qxx, idx), ib, mb) * gx +
+              PG::coefficient(qxy[a], ia, gather(qxy, idx), ib, mb) * gy;
+        ay += PG::coefficient(qyx[a], ia, gather(qyx, idx), ib, mb) * gx +
+              PG::coefficient(qyy[a], ia, gather(qyy, idx), ib, mb) * gy;
+      }
       drho += mb * ((ua - gather(u, idx)) * gx + (va - gather(v, idx)) * gy);
       const Vec vb = mb * ib;
       bx += vb * gx;
@@ -182,7 +237,9 @@ class PairLoop final : public ForceEvaluator {
   PeriodicImage image_;
   std::vector<Solid> solids_;
   double eps_h2_;
+  double tau_ = 0.0;  // the step dt of the transport velocity [s]
   Eigen::ArrayXd inv_rho_, q_, seen_u_, seen_v_;  // per-particle scratch, sized once
+  Eigen::ArrayXd qxx_, qxy_, qyx_, qyy_;          // A's particle terms (transport velocity only)
 };
 
 // Turns run-time choices into types, one level at a time.
@@ -214,15 +271,23 @@ auto with_wall(WallKind kind, F&& f) {
   return f(AdamiWall{});
 }
 
+template <class F>
+auto with_transport(bool on, F&& f) {
+  if (on) return f(TransportVelocity{});
+  return f(NoTransportVelocity{});
+}
+
 }  // namespace
 
 std::unique_ptr<ForceEvaluator> make_force_evaluator(const SphConfig& sph, const ForceParams& params,
                                                      const Box& box, std::vector<Solid> solids) {
   return with_kernel(sph.kernel, [&](auto kernel) {
     return with_pressure_gradient(sph.pressure_gradient, [&](auto pg) {
-      return with_wall(sph.wall, [&](auto wall) -> std::unique_ptr<ForceEvaluator> {
-        using Loop = PairLoop<decltype(kernel), decltype(pg), decltype(wall)>;
-        return std::make_unique<Loop>(params, box, solids);
+      return with_wall(sph.wall, [&](auto wall) {
+        return with_transport(params.transport_velocity, [&](auto tv) -> std::unique_ptr<ForceEvaluator> {
+          using Loop = PairLoop<decltype(kernel), decltype(pg), decltype(wall), decltype(tv)>;
+          return std::make_unique<Loop>(params, box, solids);
+        });
       });
     });
   });

@@ -6,7 +6,9 @@
 // and writes only its own slots: OpenMP over particles, no atomics, and a
 // sum over each row (fluid part, then boundary part) in blocks of four lanes
 // (sph/simd.hpp).
-// The equations: docs/physics.md eqs. (9)-(26).
+// The equations: docs/physics.md eqs. (9)-(26); with
+// `sph.regularisation: transport_velocity` also (49)-(53)
+// (sph/transport_velocity.hpp), a fourth template parameter.
 #pragma once
 
 #include "sph/boundary.hpp"
@@ -31,6 +33,8 @@ struct ForceParams {
   double viscosity_eta = 0.01;  // regularisation of the viscous term [-]
   Eos eos;
   DensityMethod density = DensityMethod::Summation;
+  bool transport_velocity = false;  // sph.regularisation: transport_velocity
+  double transport_pressure = 0.0;  // its background pressure p_b [Pa]
 };
 
 class ForceEvaluator {
@@ -43,6 +47,10 @@ class ForceEvaluator {
   virtual double support() const = 0;
   // Kernel value at r, for diagnostics and tests.
   virtual double kernel(double r) const = 0;
+  // The step dt the transport velocity v~ = v + (dt/2) a_b of the next
+  // evaluations takes (sph/transport_velocity.hpp); ignored without it. 0
+  // until set: v~ = v.
+  virtual void set_transport_step(double dt) = 0;
 };
 
 std::unique_ptr<ForceEvaluator> make_force_evaluator(const SphConfig& sph, const ForceParams& params,

@@ -20,16 +20,26 @@ void ModifiedEuler::step(Particles& P, double dt, const Evaluate& evaluate) {
   save(P);
   // Predictor to the half step.
   const double half = 0.5 * dt;
-  P.x += half * P.u;
-  P.y += half * P.v;
+  if (transport_) {
+    P.x += half * (P.u + P.tu);
+    P.y += half * (P.v + P.tv);
+  } else {
+    P.x += half * P.u;
+    P.y += half * P.v;
+  }
   P.u.head(nf) += half * P.ax.head(nf);
   P.v.head(nf) += half * P.ay.head(nf);
   if (density_) P.rho.head(nf) += half * P.drho.head(nf);
   wrap(box_, P);
   evaluate(P);
   // Corrector from the saved state with midpoint rates.
-  P.x = x0_ + dt * P.u;
-  P.y = y0_ + dt * P.v;
+  if (transport_) {
+    P.x = x0_ + dt * (P.u + P.tu);
+    P.y = y0_ + dt * (P.v + P.tv);
+  } else {
+    P.x = x0_ + dt * P.u;
+    P.y = y0_ + dt * P.v;
+  }
   P.u.head(nf) = u0_.head(nf) + dt * P.ax.head(nf);
   P.v.head(nf) = v0_.head(nf) + dt * P.ay.head(nf);
   if (density_) P.rho.head(nf) = rho0_.head(nf) + dt * P.drho.head(nf);
@@ -50,14 +60,19 @@ void Leapfrog::step(Particles& P, double dt, const Evaluate& evaluate) {
   if (density_) P.rho.head(nf) += dt * P.drho.head(nf);
   P.x += half * P.u;  // drift
   P.y += half * P.v;
+  if (transport_) {
+    P.x += dt * P.tu;
+    P.y += dt * P.tv;
+  }
   if (shifting_) shifting_->apply(P, dt);
   wrap(box_, P);
 }
 
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density,
-                                            std::optional<ParticleShifting> shifting) {
-  if (kind == IntegratorKind::Leapfrog) return std::make_unique<Leapfrog>(box, integrate_density, shifting);
-  return std::make_unique<ModifiedEuler>(box, integrate_density, shifting);
+                                            std::optional<ParticleShifting> shifting, bool transport_velocity) {
+  if (kind == IntegratorKind::Leapfrog)
+    return std::make_unique<Leapfrog>(box, integrate_density, shifting, transport_velocity);
+  return std::make_unique<ModifiedEuler>(box, integrate_density, shifting, transport_velocity);
 }
 
 }  // namespace sph

@@ -17,6 +17,14 @@
 // Second order in the position-dependent forces (pressure, body force), first
 // order in the velocity-dependent viscous term. It reads nothing derived at
 // entry, and on exit the derived fields belong to the half step (r*, v^n).
+//
+// With the transport velocity (sph/transport_velocity.hpp; docs/physics.md
+// eq. (52)) each evaluation leaves v~ - v = (dt/2) a_b in (P.tu, P.tv), and
+// positions move with v + (v~ - v) of the evaluation whose rates they take:
+//   midpoint:  r* = r^n + (dt/2) v~^n,   r^{n+1} = r^n + dt v~*
+//   leapfrog:  r^{n+1} = r* + (dt/2) v^{n+1} + dt (v~ - v)(r*)
+// both adding dt^2/2 a_b to a step's displacement, as the kick-drift-kick
+// scheme of Adami, Hu & Adams (2013) does. Boundary particles have v~ = v.
 #pragma once
 
 #include "sph/config.hpp"
@@ -67,8 +75,9 @@ class Integrator {
 // state, and at the end of Leapfrog, which evaluates at the next half step.
 class ModifiedEuler final : public Integrator {
  public:
-  ModifiedEuler(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting)
-      : box_(box), density_(integrate_density), shifting_(shifting) {}
+  ModifiedEuler(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting,
+                bool transport_velocity = false)
+      : box_(box), density_(integrate_density), shifting_(shifting), transport_(transport_velocity) {}
   void step(Particles& particles, double dt, const Evaluate& evaluate) override;
   int evaluations_per_step() const override { return 2; }
   bool ends_evaluated() const override { return true; }
@@ -79,13 +88,15 @@ class ModifiedEuler final : public Integrator {
   Box box_;
   bool density_;
   std::optional<ParticleShifting> shifting_;
+  bool transport_;
   Eigen::ArrayXd x0_, y0_, u0_, v0_, rho0_;
 };
 
 class Leapfrog final : public Integrator {
  public:
-  Leapfrog(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting)
-      : box_(box), density_(integrate_density), shifting_(shifting) {}
+  Leapfrog(const Box& box, bool integrate_density, std::optional<ParticleShifting> shifting,
+           bool transport_velocity = false)
+      : box_(box), density_(integrate_density), shifting_(shifting), transport_(transport_velocity) {}
   void step(Particles& particles, double dt, const Evaluate& evaluate) override;
   int evaluations_per_step() const override { return 1; }
   bool ends_evaluated() const override { return false; }
@@ -94,9 +105,11 @@ class Leapfrog final : public Integrator {
   Box box_;
   bool density_;
   std::optional<ParticleShifting> shifting_;
+  bool transport_;
 };
 
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, const Box& box, bool integrate_density,
-                                            std::optional<ParticleShifting> shifting = std::nullopt);
+                                            std::optional<ParticleShifting> shifting = std::nullopt,
+                                            bool transport_velocity = false);
 
 }  // namespace sph

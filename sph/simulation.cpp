@@ -19,6 +19,8 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.viscosity_eta = c.sph.viscosity_eta;
   p.eos = Eos{c.sph.eos, sound_speed * sound_speed, c.fluid.rho0, c.sph.background_pressure};
   p.density = c.sph.density;
+  p.transport_velocity = c.sph.regularisation == RegularisationKind::TransportVelocity;
+  p.transport_pressure = c.resolved_transport_pressure();
   return p;
 }
 std::optional<ParticleShifting> shifting(const Config& c, double h) {
@@ -33,8 +35,11 @@ Simulation::Simulation(const Config& config)
       setup_(case_.build(config)),
       c_(config.resolved_sound_speed()),
       integrator_(make_integrator(config.time.integrator, setup_.box,
-                                  config.sph.density == DensityMethod::Continuity, shifting(config, setup_.h))) {
+                                  config.sph.density == DensityMethod::Continuity, shifting(config, setup_.h),
+                                  config.sph.regularisation == RegularisationKind::TransportVelocity)) {
   config_.sph.sound_speed = c_;  // the resolved config names the c in use
+  if (config_.sph.regularisation == RegularisationKind::TransportVelocity)
+    config_.sph.transport_pressure = config_.resolved_transport_pressure();  // and the p_b
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
                                  setup_.solids);
   grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support());
@@ -89,6 +94,7 @@ void Simulation::advance() {
   const int last_call = integrator_->evaluations_per_step();
   int calls = 0;
   Particles& P = setup_.particles;
+  forces_->set_transport_step(dt);
   integrator_->step(P, dt, [&](Particles& Q) {
     if (rebuild && ends_evaluated && ++calls == last_call) grid_->build(Q.x, Q.y, Q.fluid);
     evaluate(Q);
@@ -126,6 +132,7 @@ void Simulation::restore(long step, double t, double last_dt, double max_acceler
   t_ = t;
   last_dt_ = last_dt;
   grid_->build(P.x, P.y, P.fluid);
+  forces_->set_transport_step(last_dt);  // as the evaluation that ended the saved step
   evaluate(P);
   max_accel_ = max_acceleration;  // the leapfrog's last evaluation was at its half step
 }
