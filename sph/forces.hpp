@@ -7,7 +7,7 @@
 // sum over each row (fluid part, then boundary part) in blocks of four lanes
 // (sph/simd.hpp).
 // The equations: docs/physics.md eqs. (9)-(26); with
-// `sph.regularisation: transport_velocity` also (49)-(53)
+// `sph.regularisation: transport_velocity` also (51)-(54)
 // (sph/transport_velocity.hpp), a fourth template parameter.
 #pragma once
 

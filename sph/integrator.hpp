@@ -19,7 +19,7 @@
 // entry, and on exit the derived fields belong to the half step (r*, v^n).
 //
 // With the transport velocity (sph/transport_velocity.hpp; docs/physics.md
-// eq. (52)) each evaluation leaves v~ - v = (dt/2) a_b in (P.tu, P.tv), and
+// eqs. (52), (55)) each evaluation leaves v~ - v = (dt/2) a_b in (P.tu, P.tv), and
 // positions move with v + (v~ - v) of the evaluation whose rates they take:
 //   midpoint:  r* = r^n + (dt/2) v~^n,   r^{n+1} = r^n + dt v~*
 //   leapfrog:  r^{n+1} = r* + (dt/2) v^{n+1} + dt (v~ - v)(r*)

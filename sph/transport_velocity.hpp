@@ -1,5 +1,5 @@
 // Transport-velocity formulation (Adami, Hu & Adams 2013 [AHA13];
-// docs/physics.md sec. 19, eqs. (49)-(53); docs/references.md),
+// docs/physics.md sec. 19, eqs. (51)-(55); docs/references.md),
 // `sph.regularisation: transport_velocity`. Particles are advected with
 //   v~_a = v_a + (dt/2) a_b,a,
 //   a_b,a = -(p_b / m_a) sum_b (V_a^2 + V_b^2) grad_a W_ab,   V = m / rho,

@@ -147,7 +147,12 @@ INSTANTIATE_TEST_SUITE_P(
               "output.checkpoint_every=100", "time.integrator=leapfrog"}},
         Case{"couette_leapfrog_continuity", "couette.yaml",
              {"geometry.particles_across=10", "forcing.wall_velocity=1e-2", "time.t_end=0.015",
-              "output.checkpoint_every=9", "sph.density=continuity", "time.integrator=leapfrog"}}),
+              "output.checkpoint_every=9", "sph.density=continuity", "time.integrator=leapfrog"}},
+        // The transport velocity's offset is derived from the state and the
+        // step's dt (sph/transport_velocity.hpp): the checkpoint needs no more.
+        Case{"taylor_green_transport_velocity", "taylor_green.yaml",
+             {"geometry.particles_across=20", "initial.perturbation=0.1", "time.t_end=0.2",
+              "output.checkpoint_every=30", "sph.eos=relative", "sph.regularisation=transport_velocity"}}),
     [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 solver::Checkpoint small_checkpoint(double x0) {

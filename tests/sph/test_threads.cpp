@@ -5,21 +5,24 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
+#include <vector>
+
 namespace {
 
-sph::Particles run_with_threads(const std::string& name, int threads) {
+sph::Particles run_with_threads(const std::string& name, int threads, const std::string& extra) {
   omp_set_num_threads(threads);
-  auto config = sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml",
-                                  {"time.t_end=0.02", "geometry.particles_across=16",
-                                   "sph.reorder_every=5"});
+  std::vector<std::string> overrides{"time.t_end=0.02", "geometry.particles_across=16", "sph.reorder_every=5"};
+  if (!extra.empty()) overrides.push_back(extra);
+  auto config = sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml", overrides);
   if (name == "cylinder_lattice_re003") config.time.t_end = 0.5;
   sph::Simulation sim(config);
   while (!sim.finished()) sim.advance();
   return sim.particles();
 }
 
-void expect_identical(const std::string& name) {
-  const sph::Particles one = run_with_threads(name, 1), two = run_with_threads(name, 2);
+void expect_identical(const std::string& name, const std::string& extra = "") {
+  const sph::Particles one = run_with_threads(name, 1, extra), two = run_with_threads(name, 2, extra);
   for (auto field : {&sph::Particles::x, &sph::Particles::y, &sph::Particles::u, &sph::Particles::v,
                      &sph::Particles::rho, &sph::Particles::p})
     EXPECT_TRUE(((one.*field) == (two.*field)).all()) << name;
@@ -27,5 +30,8 @@ void expect_identical(const std::string& name) {
 
 TEST(Threads, PoiseuilleIsBitIdenticalOnOneAndTwoThreads) { expect_identical("poiseuille"); }
 TEST(Threads, CylinderLatticeIsBitIdenticalOnOneAndTwoThreads) { expect_identical("cylinder_lattice_re003"); }
+TEST(Threads, TransportVelocityIsBitIdenticalOnOneAndTwoThreads) {
+  expect_identical("poiseuille", "sph.regularisation=transport_velocity");
+}
 
 }  // namespace
