@@ -1,7 +1,9 @@
-// Runs config/taylor_green.yaml with overrides to t_end, sampling as the
-// solver's diagnostics do (every output.diagnostics_every steps and the last
-// one), and returns decay_rate_error, l1_velocity and l1_pressure
-// (docs/physics.md eqs. (46)-(48)).
+// Taylor-Green test runs: run_taylor_green runs config/taylor_green.yaml
+// with overrides to t_end, sampling as the solver's diagnostics do (every
+// output.diagnostics_every steps and the last one), and returns
+// decay_rate_error, l1_velocity and l1_pressure (docs/physics.md eqs.
+// (46)-(48)); momentum_drift runs a simulation to its end and returns how
+// far its total momentum moved, against sum m |v| at the start.
 #pragma once
 
 #include "sph/simulation.hpp"
@@ -19,6 +21,20 @@ inline double taylor_green_scalar(const sph::Scalars& s, const std::string& name
   for (const auto& [key, value] : s)
     if (key == name) return value;
   return NAN;
+}
+
+inline double momentum_drift(sph::Simulation& sim) {
+  auto momentum = [&](double& px, double& py) {
+    const sph::Particles& P = sim.particles();
+    px = (P.m * P.u).sum();
+    py = (P.m * P.v).sum();
+    return (P.m * (P.u.square() + P.v.square()).sqrt()).sum();
+  };
+  double px0, py0, px1, py1;
+  const double scale = momentum(px0, py0);
+  while (!sim.finished()) sim.advance();
+  (void)momentum(px1, py1);
+  return std::hypot(px1 - px0, py1 - py0) / scale;
 }
 
 inline TaylorGreenErrors run_taylor_green(const std::vector<std::string>& overrides) {

@@ -3,6 +3,7 @@
 // decay rate at low Re, momentum conservation of the symmetric form, the
 // config checks, and shifting against a perfect and a perturbed lattice.
 #include "sph/simulation.hpp"
+#include "taylor_green_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,18 +56,9 @@ TEST(TaylorGreen, DecaysAtTheViscousRateAtLowReynoldsNumber) {
 TEST(TaylorGreen, SymmetricFormConservesMomentumOnAPerturbedLattice) {
   sph::Simulation sim(taylor_green({"geometry.particles_across=20", "initial.perturbation=0.2",
                                     "sph.pressure_gradient=symmetric", "time.t_end=0.02"}));
-  auto momentum = [&](double& px, double& py) {
-    const sph::Particles& P = sim.particles();
-    px = (P.m * P.u).sum();
-    py = (P.m * P.v).sum();
-    return (P.m * (P.u.square() + P.v.square()).sqrt()).sum();
-  };
-  double px0, py0, px1, py1;
-  const double scale = momentum(px0, py0);
-  while (!sim.finished()) sim.advance();
-  (void)momentum(px1, py1);
+  const double drift = momentum_drift(sim);
   EXPECT_GT(sim.step(), 10);
-  EXPECT_LT(std::hypot(px1 - px0, py1 - py0), 1e-13 * scale);
+  EXPECT_LT(drift, 1e-13);
 }
 
 TEST(TaylorGreen, PerturbationDisplacesWithinItsBoundAndRepeatsWithItsSeed) {

@@ -62,20 +62,11 @@ TEST(TransportVelocity, SymmetricFormStillConservesMomentum) {
   sph::Simulation sim(load("taylor_green", {"geometry.particles_across=20", "initial.perturbation=0.2",
                                             "sph.pressure_gradient=symmetric", "sph.eos=relative",
                                             "sph.regularisation=transport_velocity", "time.t_end=0.02"}));
-  auto momentum = [&](double& px, double& py) {
-    const sph::Particles& P = sim.particles();
-    px = (P.m * P.u).sum();
-    py = (P.m * P.v).sum();
-    return (P.m * (P.u.square() + P.v.square()).sqrt()).sum();
-  };
-  double px0, py0, px1, py1;
-  const double scale = momentum(px0, py0);
-  while (!sim.finished()) sim.advance();
-  (void)momentum(px1, py1);
+  const double drift = momentum_drift(sim);
   EXPECT_GT(sim.step(), 10);
   const sph::Particles& P = sim.particles();
   EXPECT_GT(std::sqrt((P.tu.square() + P.tv.square()).maxCoeff()), 0.0) << "the term must act";
-  EXPECT_LT(std::hypot(px1 - px0, py1 - py0), 1e-13 * scale);
+  EXPECT_LT(drift, 1e-13);
 }
 
 // Simulation::restore at a checkpoint step continues bit for bit: every
