@@ -9,7 +9,8 @@
 namespace {
 
 TEST(TaylorGreenValidation, TransportVelocityDecaysAtTheViscousRateOnAPerturbedLattice) {
-  // Measured 0.0066 (none: diverges with the difference form, 0.2-1.8 otherwise).
+  // Measured 0.0076 here, 0.0066 in the solver's summary, which also samples
+  // t = 0 (without regularisation 0.14).
   const TaylorGreenErrors e = run_taylor_green(
       {"initial.perturbation=0.1", "sph.eos=relative", "sph.regularisation=transport_velocity"});
   EXPECT_LT(e.decay, 0.015);
@@ -17,7 +18,7 @@ TEST(TaylorGreenValidation, TransportVelocityDecaysAtTheViscousRateOnAPerturbedL
 }
 
 TEST(TaylorGreenValidation, TransportVelocityOnTheSquareLatticeBeatsNone) {
-  // Measured 0.25 against 1.79 without regularisation: better, not yet 1 %.
+  // Measured 0.25 against 1.80 without regularisation: better, not yet 1 %.
   const TaylorGreenErrors tv = run_taylor_green({"sph.eos=relative", "sph.regularisation=transport_velocity"});
   const TaylorGreenErrors none = run_taylor_green({"sph.eos=relative"});
   EXPECT_LT(tv.decay, 0.35);
