@@ -16,5 +16,8 @@ sph:
   pressure_gradient: asymmetric
   # sound_speed absent: Morris's rule, c = U / sqrt(density_variation) = 10 m/s
   density_variation: 0.01
+  # With `--set sph.regularisation=transport_velocity --set sph.eos=relative`
+  # the decay rate is within 0.7 % on the perturbed lattice (perturbation 0.1)
+  # but 25 % on this square one (docs/results.md, "Taylor-Green vortex").
 time:
   t_end: 2.0          # s: the velocity falls to exp(-1.58) = 0.21 U
