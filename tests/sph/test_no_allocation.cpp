@@ -95,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"poiseuille.yaml", {"geometry.particles_across=12", "time.integrator=leapfrog"}},
                     Case{"couette.yaml", {"geometry.particles_across=12", "sph.density=continuity",
                                           "sph.wall=morris"}},
-                    Case{"cylinder_lattice_re003.yaml", {"geometry.spacing=4e-3"}}),
+                    Case{"cylinder_lattice_re003.yaml", {"geometry.spacing=4e-3"}},
+                    Case{"poiseuille.yaml", {"geometry.particles_across=12", "sph.regularisation=transport_velocity"}}),
     [](const testing::TestParamInfo<Case>& info) { return std::to_string(info.index); });
 
 }  // namespace
