@@ -1,5 +1,5 @@
 // The transport-velocity formulation (sph/transport_velocity.hpp,
-// docs/physics.md sec. 19): the background-pressure offset vanishes on a
+// docs/physics.md sec. 20): the background-pressure offset vanishes on a
 // perfect lattice (periodic, and next to Adami walls) and not on a perturbed
 // one, the symmetric form with the artificial stress still conserves
 // momentum, a resumed run repeats the uninterrupted one bit for bit, and on a
