@@ -11,13 +11,19 @@ geometry:
   particles_across: 50
 initial:
   velocity: 1.0       # U, m/s
-  perturbation: 0.0   # random displacement, fraction of dx (0.1 for a perturbed lattice)
+  # random displacement, fraction of dx: a perturbed lattice. On the perfect
+  # square lattice (0.0) the strained lattice stays point-symmetric, the
+  # transport velocity cannot act, and the decay rate is 25 % off.
+  perturbation: 0.1
 sph:
   pressure_gradient: asymmetric
   # sound_speed absent: Morris's rule, c = U / sqrt(density_variation) = 10 m/s
   density_variation: 0.01
-  # With `--set sph.regularisation=transport_velocity --set sph.eos=relative`
-  # the decay rate is within 0.7 % on the perturbed lattice (perturbation 0.1)
-  # but 25 % on this square one (docs/results.md, "Taylor-Green vortex").
+  # Re = 100 needs both: p = c^2 (rho - rho0), no background pressure in the
+  # momentum equation, and the transport velocity (docs/physics.md sec. 20)
+  # against the clustering the vortex's strain makes: decay rate within
+  # 0.7 % at t = 2 (docs/results.md, "Taylor-Green vortex").
+  eos: relative
+  regularisation: transport_velocity
 time:
   t_end: 2.0          # s: the velocity falls to exp(-1.58) = 0.21 U

@@ -25,7 +25,7 @@ double scalar(const sph::Scalars& s, const std::string& name) {
 }
 
 TEST(TaylorGreen, StartsFromTheExactVelocityAndPressure) {
-  const sph::Simulation sim(taylor_green({"geometry.particles_across=20"}));
+  const sph::Simulation sim(taylor_green({"geometry.particles_across=20", "initial.perturbation=0"}));
   const sph::Measures m = sim.measure();
   EXPECT_LT(scalar(m.scalars, "l1_velocity"), 1e-14);
   // Summation smooths the density the masses carry: the pressure starts
@@ -39,8 +39,8 @@ TEST(TaylorGreen, StartsFromTheExactVelocityAndPressure) {
 
 TEST(TaylorGreen, DecaysAtTheViscousRateAtLowReynoldsNumber) {
   // Re = 1: the velocity falls by e^-1 in t = 1 / (8 pi^2).
-  sph::Simulation sim(taylor_green({"geometry.particles_across=30", "fluid.nu=1",
-                                    "time.t_end=0.0127", "sph.eos=relative"}));  // 2 % at 50 across
+  sph::Simulation sim(taylor_green({"geometry.particles_across=30", "fluid.nu=1", "time.t_end=0.0127",
+                                    "initial.perturbation=0", "sph.regularisation=none"}));  // 2 % at 50 across
   sph::History history;
   while (!sim.finished()) {
     sim.advance();
@@ -55,7 +55,8 @@ TEST(TaylorGreen, DecaysAtTheViscousRateAtLowReynoldsNumber) {
 
 TEST(TaylorGreen, SymmetricFormConservesMomentumOnAPerturbedLattice) {
   sph::Simulation sim(taylor_green({"geometry.particles_across=20", "initial.perturbation=0.2",
-                                    "sph.pressure_gradient=symmetric", "time.t_end=0.02"}));
+                                    "sph.pressure_gradient=symmetric", "sph.regularisation=none",
+                                    "time.t_end=0.02"}));
   const double drift = momentum_drift(sim);
   EXPECT_GT(sim.step(), 10);
   EXPECT_LT(drift, 1e-13);
@@ -105,8 +106,8 @@ TEST(TaylorGreen, RejectsWhatItsExactSolutionCannotHave) {
 // the particles of a perturbed one, by no more than its cap.
 TEST(Shifting, MovesNoParticleOnAPerfectLatticeAndAPerturbedOneWithinTheCap) {
   for (const double perturbation : {0.0, 0.2}) {
-    const sph::Config c = taylor_green({"geometry.particles_across=20", "initial.perturbation=" +
-                                        std::to_string(perturbation)});
+    const sph::Config c = taylor_green({"geometry.particles_across=20", "sph.regularisation=none",
+                                        "initial.perturbation=" + std::to_string(perturbation)});
     sph::CaseSetup s = sph::build_case(c);
     sph::Particles& P = s.particles;
     P.m.setConstant(c.fluid.rho0 * s.dx * s.dy);  // equal volumes: a perfect lattice has grad C = 0

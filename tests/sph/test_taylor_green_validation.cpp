@@ -8,6 +8,12 @@
 
 namespace {
 
+// The shipped config/taylor_green.yaml (perturbed lattice, relative EOS,
+// transport velocity) as it is, and the same overrides spelled out.
+TEST(TaylorGreenValidation, ShippedConfigDecaysWithinOnePercent) {
+  EXPECT_LT(run_taylor_green({}).decay, 0.01);
+}
+
 TEST(TaylorGreenValidation, TransportVelocityDecaysAtTheViscousRateOnAPerturbedLattice) {
   // Measured 0.0076 here, 0.0066 in the solver's summary, which also samples
   // t = 0 (without regularisation 0.14).
@@ -19,8 +25,10 @@ TEST(TaylorGreenValidation, TransportVelocityDecaysAtTheViscousRateOnAPerturbedL
 
 TEST(TaylorGreenValidation, TransportVelocityOnTheSquareLatticeBeatsNone) {
   // Measured 0.25 against 1.80 without regularisation: better, not yet 1 %.
-  const TaylorGreenErrors tv = run_taylor_green({"sph.eos=relative", "sph.regularisation=transport_velocity"});
-  const TaylorGreenErrors none = run_taylor_green({"sph.eos=relative"});
+  const TaylorGreenErrors tv = run_taylor_green({"initial.perturbation=0", "sph.eos=relative",
+                                                  "sph.regularisation=transport_velocity"});
+  const TaylorGreenErrors none = run_taylor_green({"initial.perturbation=0", "sph.eos=relative",
+                                                    "sph.regularisation=none"});
   EXPECT_LT(tv.decay, 0.35);
   EXPECT_GT(none.decay, 1.0);
 }

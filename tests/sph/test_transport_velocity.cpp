@@ -44,8 +44,8 @@ double largest_offset(const sph::Config& c, bool equal_masses, double dt, double
 TEST(TransportVelocity, BackgroundOffsetVanishesOnAPerfectLatticeOnly) {
   double scale = 0;
   for (const double perturbation : {0.0, 0.1}) {
-    const sph::Config c = load("taylor_green", {"geometry.particles_across=20", "initial.perturbation=" +
-                                                std::to_string(perturbation)});
+    const sph::Config c = load("taylor_green", {"geometry.particles_across=20", "sph.regularisation=transport_velocity",
+                                                "initial.perturbation=" + std::to_string(perturbation)});
     const double offset = largest_offset(c, true, 1e-3, scale);
     if (perturbation == 0.0)
       EXPECT_LT(offset, 1e-12 * scale);
