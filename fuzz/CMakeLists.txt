@@ -26,6 +26,8 @@ set(fuzz_sources
   ${CMAKE_SOURCE_DIR}/sph/cases/cylinder_lattice.cpp
   ${CMAKE_SOURCE_DIR}/sph/cases/taylor_green.cpp
   ${CMAKE_SOURCE_DIR}/sph/cases/cavity.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/custom.cpp
+  ${CMAKE_SOURCE_DIR}/sph/cases/custom_config.cpp
   ${CMAKE_SOURCE_DIR}/schema/config_error.cpp
   ${CMAKE_SOURCE_DIR}/schema/strict_yaml.cpp
   ${CMAKE_SOURCE_DIR}/schema/fields.cpp

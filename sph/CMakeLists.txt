@@ -4,7 +4,8 @@
 add_library(sph_config
   config.cpp exact.cpp profile.cpp lattice_flow.cpp
   cases/registry.cpp cases/channel.cpp cases/poiseuille.cpp cases/couette.cpp
-  cases/cylinder_lattice.cpp cases/taylor_green.cpp cases/cavity.cpp)
+  cases/cylinder_lattice.cpp cases/taylor_green.cpp cases/cavity.cpp
+  cases/custom.cpp cases/custom_config.cpp)
 target_include_directories(sph_config PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sph_config PUBLIC sphlcm_schema Eigen3::Eigen)
 

@@ -57,14 +57,18 @@ void validate(const Config& c, const schema::YamlReader& r) {
 
 }  // namespace
 
-Config Config::from_yaml(const YAML::Node& root, schema::Sources sources) {
+Config Config::from_yaml(const YAML::Node& root, schema::Sources sources, const std::string& base_dir) {
   if (!root.IsMap()) throw ConfigError(sources.file + ": expected a YAML map of config keys at the top");
   Config config;
   config.sources = std::move(sources);
-  schema::YamlReader reader(root, config.sources);
+  YAML::Node fields = YAML::Clone(root);  // the custom section is not a visit() field
+  fields.remove("custom");
+  schema::YamlReader reader(fields, config.sources);
   if (!root["case"]) reader.fail("case", "missing; expected one of " + enum_choices<CaseKind>());
   config.visit(reader);
   reader.finish();
+  config.custom.read(root["custom"], base_dir,
+                     [&](const std::string& key, const std::string& what) { reader.fail(key, what); });
   validate(config, reader);
   if (config.geometry.spacing) {  // resolved: particles_across carries the spacing
     config.geometry.particles_across =
@@ -80,7 +84,8 @@ Config Config::load(const std::string& path, const std::vector<std::string>& ove
   if (!root.IsMap()) throw ConfigError(schema::clip(path) + ": expected a YAML map of config keys at the top");
   schema::Sources sources{schema::clip(path), {}};
   for (const auto& o : overrides) sources.overrides.insert(schema::apply_override(root, o));
-  return from_yaml(root, std::move(sources));
+  const size_t slash = path.rfind('/');
+  return from_yaml(root, std::move(sources), slash == std::string::npos ? "" : path.substr(0, slash));
 }
 
 Config Config::from_text(const std::string& yaml, const std::string& source) {
@@ -90,6 +95,7 @@ Config Config::from_text(const std::string& yaml, const std::string& source) {
 std::string Config::to_yaml() const {
   schema::YamlWriter writer;
   const_cast<Config*>(this)->visit(writer);
+  if (case_kind == CaseKind::Custom) writer.node["custom"] = custom.write();
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << writer.node;
@@ -102,7 +108,7 @@ double estimated_particles(const Config& c) { return case_of(c).estimated_partic
 
 double morris_sound_speed(const Config& c) {
   const double v0 = velocity_scale(c), l0 = length_scale(c), delta = c.sph.density_variation;
-  const double f = std::abs(c.forcing.body_force);
+  const double f = std::hypot(c.forcing.body_force, c.custom.body_force_y);
   const double c2 = std::max({v0 * v0 / delta, c.fluid.nu * v0 / (l0 * delta), f * l0 / delta});
   return std::sqrt(c2);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "schema/fields.hpp"
+#include "sph/cases/custom_config.hpp"
 
 #include <optional>
 #include <string>
@@ -25,8 +26,8 @@ inline constexpr double kMaxSteps = 1e9;
 
 // The flows a case file may name; each is one unit (sph/case.hpp), its name
 // and accessor one row of sph/cases/registry.cpp.
-enum class CaseKind { Poiseuille, Couette, CylinderLattice, TaylorGreen, Cavity };
-inline constexpr size_t kCaseKinds = 5;
+enum class CaseKind { Poiseuille, Couette, CylinderLattice, TaylorGreen, Cavity, Custom };
+inline constexpr size_t kCaseKinds = 6;
 enum class PressureGradientKind { Symmetric, Asymmetric, Difference };
 enum class KernelKind { Quintic, WendlandC2 };
 enum class DensityMethod { Summation, Continuity };
@@ -204,6 +205,9 @@ struct Config {
   TimeConfig time;
   OutputConfig output;
   LimitsConfig limits;
+  // The described case's section: lists of maps, read and written outside
+  // visit() (sph/cases/custom_config.hpp); written only for case: custom.
+  CustomConfig custom;
 
   template <class V> void visit(V& v) {
     v.choice("case", case_kind);
@@ -220,8 +224,9 @@ struct Config {
   // Where the keys came from (not a field: never written out).
   schema::Sources sources;
 
-  // Parses and validates a YAML tree whose origin `sources` names.
-  static Config from_yaml(const YAML::Node& root, schema::Sources sources);
+  // Parses and validates a YAML tree whose origin `sources` names; files it
+  // names (custom.solids' CSV) are relative to `base_dir` ("" = the working directory).
+  static Config from_yaml(const YAML::Node& root, schema::Sources sources, const std::string& base_dir = "");
   // Loads a file strictly (schema/strict_yaml.hpp), applies `key=value`
   // overrides, validates. Throws ConfigError naming the file or the --set option.
   static Config load(const std::string& path, const std::vector<std::string>& overrides = {});

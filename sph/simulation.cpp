@@ -14,7 +14,7 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.nu = c.fluid.nu;
   p.rho0 = c.fluid.rho0;
   p.gx = c.forcing.body_force;
-  p.gy = 0.0;
+  p.gy = c.custom.body_force_y;  // 0 but in the described case
   p.beta_max = c.sph.beta_max;
   p.viscosity_eta = c.sph.viscosity_eta;
   p.eos = Eos{c.sph.eos, sound_speed * sound_speed, c.fluid.rho0, c.sph.background_pressure};

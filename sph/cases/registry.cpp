@@ -12,6 +12,7 @@ const Case& couette_case();
 const Case& cylinder_lattice_case();
 const Case& taylor_green_case();
 const Case& cavity_case();
+const Case& custom_case();
 
 namespace {
 
@@ -27,6 +28,7 @@ const Registered kCases[] = {
     {"cylinder_lattice", CaseKind::CylinderLattice, cylinder_lattice_case},
     {"taylor_green", CaseKind::TaylorGreen, taylor_green_case},
     {"cavity", CaseKind::Cavity, cavity_case},
+    {"custom", CaseKind::Custom, custom_case},
 };
 static_assert(std::size(kCases) == kCaseKinds, "every CaseKind needs a row in kCases");
 
