@@ -69,7 +69,7 @@ CustomSide read_side(const Reader& r, const YAML::Node& n, const std::string& ke
   else r.fail(n.IsMap() ? key + ".kind" : key, "expected periodic, wall or moving_wall, got '" + schema::clip(kind) + "'");
   if (s.kind != CustomSide::Kind::MovingWall && s.velocity != 0)
     r.fail(key + ".velocity", "only a moving_wall has a velocity");
-  if (s.kind == CustomSide::Kind::MovingWall && !n.IsMap())
+  if (s.kind == CustomSide::Kind::MovingWall && !(n.IsMap() && n["velocity"]))
     r.fail(key, "a moving_wall needs its velocity: {kind: moving_wall, velocity: V}");
   return s;
 }
