@@ -169,6 +169,26 @@ check profile_csv_is_folder "--profile-csv $cfgdir|is a folder" -- "$bin/solver_
 ln -s /etc/hostname "$cfgdir/link.json"
 check summary_is_link "--summary-json $cfgdir/link.json|symbolic link" -- "$bin/solver_node" --lcm-url memq:// --config "$poi" --summary-json "$cfgdir/link.json"
 
+# --- the described case (case: custom; its lists read outside visit()) -----
+chan=$src/config/custom_channel_cylinder.yaml
+cus=$'case: custom\nforcing: {body_force: 1e-4}\ncustom:\n  domain: {width: 2e-3, height: 1e-3}\n  sides: {left: periodic, right: periodic, bottom: wall, top: wall}\n'
+file c_unknown.yaml "$cus"$'  solids: [{shape: circle, centre: [1e-3, 5e-4], radius: 2e-4}, {shape: circle, centre: [5e-4, 5e-4], radus: 1e-4}]\n'
+check custom_unknown_key "c_unknown.yaml|custom.solids[1].radus|unknown key" -- solver_ck --config "$cfgdir/c_unknown.yaml"
+file c_type.yaml "$cus"$'  solids: [{shape: circle, centre: [1e-3, 5e-4], radius: wide}]\n'
+check custom_wrong_type "c_type.yaml|custom.solids[0].radius|expected a finite number" -- solver_ck --config "$cfgdir/c_type.yaml"
+file c_overlap.yaml "$cus"$'  solids:\n    - {shape: circle, centre: [1e-3, 5e-4], radius: 2e-4}\n    - {shape: polygon, vertices: [[1.1e-3, 3e-4], [1.7e-3, 3e-4], [1.4e-3, 8e-4]]}\n'
+check custom_overlap "c_overlap.yaml|custom.solids[1]|overlaps custom.solids[0]" -- solver_ck --config "$cfgdir/c_overlap.yaml"
+file c_outside.yaml "$cus"$'  solids: [{shape: rectangle, x0: 1e-3, x1: 1.5e-3, y0: 8e-4, y1: 1.2e-3}]\n'
+check custom_outside "c_outside.yaml|custom.solids[0]|outside the domain" -- solver_ck --config "$cfgdir/c_outside.yaml"
+file c_thin.yaml "$cus"$'  solids: [{shape: rectangle, x0: 1e-3, x1: 1.05e-3, y0: 2e-4, y1: 8e-4}]\n'
+check custom_thin "c_thin.yaml|custom.solids[0]|too thin for the kernel" -- solver_ck --config "$cfgdir/c_thin.yaml"
+check custom_periodic_faces_wall "custom_channel_cylinder.yaml|custom.sides.bottom|periodic side faces a wall" -- solver_ck --config "$chan" --set custom.sides.top=periodic
+file c_nocsv.yaml "$cus"$'  solids: [{shape: circles_csv, file: no_such.csv}]\n'
+check custom_csv_missing "c_nocsv.yaml|custom.solids[0].file|cannot open the CSV file|no_such.csv" -- solver_ck --config "$cfgdir/c_nocsv.yaml"
+printf 'x,y,r\n5e-4,5e-4,1.5e-4\n1.5e-3,5e-4,abc\n' > "$cfgdir/c_bad.csv"
+file c_badcsv.yaml "$cus"$'  solids: [{shape: circles_csv, file: c_bad.csv}]\n'
+check custom_csv_malformed "c_badcsv.yaml|custom.solids[0].file|c_bad.csv line 3|expected x,y,r" -- solver_ck --config "$cfgdir/c_badcsv.yaml"
+
 # --- monitor and logger parameters -----------------------------------------
 monitor() { "$bin/monitor_node" --lcm-url memq:// --quiet "$@"; }
 logger() { "$bin/logger_node" --lcm-url memq:// --runs-root "$out/runs" "$@"; }
