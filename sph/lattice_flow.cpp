@@ -64,4 +64,10 @@ double SteadyStateIndicator::relative_change() const {
   return now != 0 ? std::abs(now - before) / std::abs(now) : std::numeric_limits<double>::infinity();
 }
 
+double SteadyStateIndicator::of(const std::vector<double>& t, const std::vector<double>& values) {
+  SteadyStateIndicator steady;
+  for (size_t i = 0; i < values.size(); ++i) steady.add(t[i], values[i]);
+  return steady.relative_change();
+}
+
 }  // namespace sph

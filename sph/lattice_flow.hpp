@@ -42,6 +42,8 @@ class SteadyStateIndicator {
  public:
   void add(double t, double value);
   double relative_change() const;
+  // The same of a whole series (a case's History: times and one scalar).
+  static double of(const std::vector<double>& t, const std::vector<double>& values);
 
  private:
   std::vector<double> t_, v_;

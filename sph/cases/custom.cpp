@@ -163,21 +163,12 @@ class Custom final : public Case {
       }
     if (fluid.empty()) throw schema::KeyError("custom.solids", "the solids leave no fluid in the domain");
     Particles& P = s.particles;
-    P.resize(static_cast<int>(fluid.size()), static_cast<int>(boundary.size()));
-    int k = 0;
-    for (const auto* set : {&fluid, &boundary})
-      for (const auto& [x, y] : *set) {
-        P.x[k] = x;
-        P.y[k] = y;
-        if (k < P.fluid && d.uniform) {
-          P.u[k] = d.u0;
-          P.v[k] = d.v0;
-        }
-        ++k;
-      }
+    place_particles(P, fluid, boundary, c.fluid.rho0 * g.dx * g.dx, c.fluid.rho0);
+    if (d.uniform) {
+      P.u.head(P.fluid).setConstant(d.u0);
+      P.v.head(P.fluid).setConstant(d.v0);
+    }
     for (size_t b = 0; b < owner.size(); ++b) P.solid[static_cast<int>(b)] = owner[b];
-    P.m.setConstant(c.fluid.rho0 * g.dx * g.dx);
-    P.rho.setConstant(c.fluid.rho0);
     return s;
   }
 
@@ -241,10 +232,7 @@ class Custom final : public Case {
 
   // The mean u's relative change over the last tenth of the run.
   void summarise(const Config&, const History& history, Scalars& out) const override {
-    SteadyStateIndicator steady;
-    const std::vector<double> u = history.series("mean_u");
-    for (size_t i = 0; i < u.size(); ++i) steady.add(history.times()[i], u[i]);
-    out.emplace_back("steady_state_change", steady.relative_change());
+    out.emplace_back("steady_state_change", SteadyStateIndicator::of(history.times(), history.series("mean_u")));
   }
 };
 

@@ -58,10 +58,8 @@ class CylinderLattice final : public Case {
   }
   // The flux's relative change over the last tenth of the run.
   void summarise(const Config&, const History& history, Scalars& out) const override {
-    SteadyStateIndicator steady;
-    const std::vector<double> flux = history.series("superficial_velocity");
-    for (size_t i = 0; i < flux.size(); ++i) steady.add(history.times()[i], flux[i]);
-    out.emplace_back("steady_state_change", steady.relative_change());
+    out.emplace_back("steady_state_change",
+                     SteadyStateIndicator::of(history.times(), history.series("superficial_velocity")));
   }
 };
 
@@ -92,17 +90,7 @@ CaseSetup CylinderLattice::build(const Config& c) const {
       if (r >= a) fluid.emplace_back(x, y);
       else if (r >= a - support) boundary.emplace_back(x, y);
     }
-  Particles& P = s.particles;
-  P.resize(static_cast<int>(fluid.size()), static_cast<int>(boundary.size()));
-  int k = 0;
-  for (const auto* set : {&fluid, &boundary})
-    for (const auto& [x, y] : *set) {
-      P.x[k] = x;
-      P.y[k] = y;
-      ++k;
-    }
-  P.m.setConstant(c.fluid.rho0 * s.dx * s.dy);
-  P.rho.setConstant(c.fluid.rho0);
+  place_particles(s.particles, fluid, boundary, c.fluid.rho0 * s.dx * s.dy, c.fluid.rho0);
   Solid cylinder;
   cylinder.shape = Solid::Shape::Circle;
   cylinder.px = cx;
