@@ -1,4 +1,4 @@
-# A described case (docs/physics.md sec. 20): a channel 2 mm long (periodic
+# A described case (docs/physics.md sec. 21): a channel 2 mm long (periodic
 # in x) and 1 mm high between no-slip walls, a cylinder of radius 0.2 mm in
 # its middle, the water driven by a body force along x. The Poiseuille peak
 # without the cylinder, F H^2 / (8 nu) = 1.25e-5 m/s, gives Re = 0.0125.

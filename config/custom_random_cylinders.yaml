@@ -1,4 +1,4 @@
-# A described case (docs/physics.md sec. 20): a periodic box 1 mm across
+# A described case (docs/physics.md sec. 21): a periodic box 1 mm across
 # holding 20 cylinders of radius 60 um at random positions (solid fraction
 # 0.23; config/random_cylinders_20.csv, from tools/random_cylinders.py),
 # water driven through it by a body force along x.

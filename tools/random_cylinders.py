@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes N non-overlapping cylinders (x,y,r per row) at random in a square
 periodic box, for the described case's `circles_csv` solid (docs/physics.md
-sec. 20). Random sequential placement: a candidate is kept when it lies inside
+sec. 21). Random sequential placement: a candidate is kept when it lies inside
 the box and clears every kept cylinder, periodic images included, by `gap`.
 
     tools/random_cylinders.py > config/random_cylinders_20.csv

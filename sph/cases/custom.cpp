@@ -1,4 +1,4 @@
-// The described case (docs/physics.md sec. 20): a rectangular domain whose
+// The described case (docs/physics.md sec. 21): a rectangular domain whose
 // sides are periodic, walls or moving walls, solids (circles, rectangles,
 // polygons, circles from a CSV file) inside it, a body force and a named
 // initial field, all from the case file's `custom` section

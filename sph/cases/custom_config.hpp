@@ -1,5 +1,5 @@
 // The `custom:` section of a case file: the described case
-// (sph/cases/custom.cpp, docs/physics.md sec. 20). Its solids and profiles
+// (sph/cases/custom.cpp, docs/physics.md sec. 21). Its solids and profiles
 // are lists of maps, which the visit() readers of schema/fields.hpp do not
 // take, so this section is read here with yaml-cpp, as strictly: an unknown
 // key, a value of the wrong type or out of range is an error naming its

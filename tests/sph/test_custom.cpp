@@ -1,4 +1,4 @@
-// The described case (docs/physics.md sec. 20): the polygon solid's
+// The described case (docs/physics.md sec. 21): the polygon solid's
 // distances, the particle set of the shipped examples, the round trip of the
 // custom section through to_yaml(), its errors, and two flows with exact
 // steady states posed as described cases (Poiseuille, Couette).
