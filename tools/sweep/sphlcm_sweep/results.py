@@ -11,6 +11,12 @@ SUMMARY_COLUMNS = [
     "particles", "steps", "wall_s", "sound_speed",
     # cylinder lattice only
     "superficial_velocity", "drag_coefficient_K", "drag_coefficient_pair_force", "permeability", "steady_state_change",
+    # channels and lattice: the flux's spread over the last third of the run
+    "flux_spread_last_third",
+    # taylor_green only
+    "decay_rate_error", "l1_velocity", "l1_pressure",
+    # cavity only
+    "ghia_u_max_error", "ghia_v_max_error", "u_centre_spread_last_third",
 ]
 
 
