@@ -1,5 +1,6 @@
 // The lid-driven cavity (docs/physics.md sec. 18): its particle set, the
 // Ghia table and the measures against it, a short run, and its checks.
+#include "scalars.hpp"
 #include "sph/cases/ghia_1982.hpp"
 #include "sph/simulation.hpp"
 
@@ -13,13 +14,6 @@ namespace {
 
 sph::Config cavity(std::vector<std::string> overrides) {
   return sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/cavity.yaml", overrides);
-}
-
-double scalar(const sph::Scalars& s, const std::string& name) {
-  for (const auto& [key, value] : s)
-    if (key == name) return value;
-  ADD_FAILURE() << "no scalar " << name;
-  return NAN;
 }
 
 TEST(Cavity, FluidSquareInsideAFrameOfWallsWhoseTopIsTheLid) {

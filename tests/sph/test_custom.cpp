@@ -2,6 +2,7 @@
 // distances, the particle set of the shipped examples, the round trip of the
 // custom section through to_yaml(), its errors, and two flows with exact
 // steady states posed as described cases (Poiseuille, Couette).
+#include "scalars.hpp"
 #include "sph/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -20,13 +21,6 @@ const std::string kSource = SPHLCM_SOURCE_DIR;
 
 sph::Config example(const std::string& name, std::vector<std::string> overrides = {}) {
   return sph::Config::load(kSource + "/config/" + name, overrides);
-}
-
-double scalar(const sph::Scalars& s, const std::string& name) {
-  for (const auto& [key, value] : s)
-    if (key == name) return value;
-  ADD_FAILURE() << "no scalar " << name;
-  return NAN;
 }
 
 // The message of the ConfigError a config text raises ("" if none).

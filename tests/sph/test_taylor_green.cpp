@@ -2,6 +2,7 @@
 // (sph/shifting.hpp): the initial field against the exact one, the viscous
 // decay rate at low Re, momentum conservation of the symmetric form, the
 // config checks, and shifting against a perfect and a perturbed lattice.
+#include "scalars.hpp"
 #include "sph/simulation.hpp"
 #include "taylor_green_run.hpp"
 
@@ -15,13 +16,6 @@ namespace {
 
 sph::Config taylor_green(std::vector<std::string> overrides) {
   return sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/taylor_green.yaml", overrides);
-}
-
-double scalar(const sph::Scalars& s, const std::string& name) {
-  for (const auto& [key, value] : s)
-    if (key == name) return value;
-  ADD_FAILURE() << "no scalar " << name;
-  return NAN;
 }
 
 TEST(TaylorGreen, StartsFromTheExactVelocityAndPressure) {
