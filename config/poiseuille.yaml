@@ -24,5 +24,10 @@ sph:
   # falling with resolution (docs/validation.md, "Channel convergence").
   wall: adami_quadratic
   viscosity_eta: 1.0e-6
+  # Bonet & Lok's kernel gradient correction in the pressure term (docs/physics.md
+  # sec. 26): without it the asymmetric form's lattice sum of the shearing rows
+  # left a floor of 0.03 % in Linf at every resolution (docs/validation.md,
+  # "Channel convergence"); with it the three forms give the same profile.
+  gradient_correction: bonet_lok
 time:
   t_end: 1.5          # s, steady state

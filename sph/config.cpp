@@ -34,6 +34,8 @@ SPH_ENUM_NAMES(ViscousKind, {"explicit", ViscousKind::Explicit}, {"implicit", Vi
 SPH_ENUM_NAMES(RegularisationKind, {"none", RegularisationKind::None},
                {"shifting", RegularisationKind::Shifting},
                {"transport_velocity", RegularisationKind::TransportVelocity})
+SPH_ENUM_NAMES(GradientCorrectionKind, {"none", GradientCorrectionKind::None},
+               {"bonet_lok", GradientCorrectionKind::BonetLok})
 #undef SPH_ENUM_NAMES
 }  // namespace schema
 

@@ -37,6 +37,7 @@ enum class EosKind { Absolute, Relative };
 enum class IntegratorKind { Midpoint, Leapfrog };
 enum class ViscousKind { Explicit, Implicit };
 enum class RegularisationKind { None, Shifting, TransportVelocity };
+enum class GradientCorrectionKind { None, BonetLok };
 
 }  // namespace sph
 
@@ -70,6 +71,9 @@ template <> struct EnumNames<sph::ViscousKind> {
 };
 template <> struct EnumNames<sph::RegularisationKind> {
   static const std::vector<std::pair<const char*, sph::RegularisationKind>>& list();
+};
+template <> struct EnumNames<sph::GradientCorrectionKind> {
+  static const std::vector<std::pair<const char*, sph::GradientCorrectionKind>>& list();
 };
 
 }  // namespace schema
@@ -145,6 +149,9 @@ struct SphConfig {
   RegularisationKind regularisation = RegularisationKind::None;
   double shifting_coefficient = 2.0;  // A in D = A h |v| dt [-]
   std::optional<double> transport_pressure;  // p_b of a_b [Pa]; absent: rho0 c^2
+  // none, or bonet_lok: the pressure term's kernel gradient made first-order
+  // consistent (sph/gradient_correction.hpp)
+  GradientCorrectionKind gradient_correction = GradientCorrectionKind::None;
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);
     v.field("sound_speed", sound_speed, positive());
@@ -162,6 +169,7 @@ struct SphConfig {
     v.choice("regularisation", regularisation);
     v.field("shifting_coefficient", shifting_coefficient, between(0.0, 100.0));
     v.field("transport_pressure", transport_pressure, non_negative());
+    v.choice("gradient_correction", gradient_correction);
   }
 };
 

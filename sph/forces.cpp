@@ -1,5 +1,6 @@
 #include "sph/forces.hpp"
 
+#include "sph/gradient_correction.hpp"
 #include "sph/implicit_viscosity.hpp"
 #include "sph/kernel.hpp"
 #include "sph/pressure_gradient.hpp"
@@ -56,11 +57,13 @@ class PairLoop final : public ForceEvaluator {
       set_particle_terms(P, a, P.u[a], P.v[a]);
     }
     update_boundary(P, grid);
+    if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data());
     if constexpr (Transport::kOn) transport_terms(P, grid);
-    if (prm_.explicit_viscosity)
-      accelerate<true>(P, grid);
-    else
-      accelerate<false>(P, grid);
+    const bool visc = prm_.explicit_viscosity, corr = prm_.gradient_correction;
+    if (visc && !corr) accelerate<true, false>(P, grid);
+    if (visc && corr) accelerate<true, true>(P, grid);
+    if (!visc && !corr) accelerate<false, false>(P, grid);
+    if (!visc && corr) accelerate<false, true>(P, grid);
   }
 
  private:
@@ -160,7 +163,9 @@ class PairLoop final : public ForceEvaluator {
   // kLanes) of which the first `valid` belong to the row, the velocity
   // difference the viscous term uses; the continuity term always takes
   // v_a - v_b. Without kViscous the viscous term is left out (and rel unused).
-  template <bool kViscous, class RelativeVelocity>
+  // With kCorrected the pressure and div A terms take the corrected gradient
+  // (83) of sph/gradient_correction.hpp; the self pair is added by accelerate.
+  template <bool kViscous, bool kCorrected, class RelativeVelocity>
   PairSums sum_pairs(const Particles& P, int a, const int* nb, int count, RelativeVelocity&& rel) const {
     const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
     const double *m = P.m.data(), *inv_rho = inv_rho_.data(), *q = q_.data();
@@ -182,26 +187,33 @@ class PairLoop final : public ForceEvaluator {
       zero_past(f, count - k);  // entries past the row add exact zeros
       zero_past(mb, count - k);
       const Vec gx = f * dx, gy = f * dy;
+      Vec px = gx, py = gy;  // the gradient the pressure-like terms take
+      if constexpr (kCorrected) {
+        const KernelGradientCorrection& c = correction_;
+        const Vec w = k_.w(r);
+        px = c.a00[a] * gx + c.a01[a] * gy + w * c.cx[a];
+        py = c.a10[a] * gx + c.a11[a] * gy + w * c.cy[a];
+      }
       const Vec ib = gather(inv_rho, idx);
       const Vec s = PressureGradient::coefficient(qa, ia, gather(q, idx), ib, mb);
       if constexpr (kViscous) {
         const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, f * r2, inv * r);
         Vec du, dv;
         rel(idx, count - k, dx, dy, du, dv);
-        ax += -s * gx + visc * du;
-        ay += -s * gy + visc * dv;
+        ax += -s * px + visc * du;
+        ay += -s * py + visc * dv;
       } else {
-        ax += -s * gx;
-        ay += -s * gy;
+        ax += -s * px;
+        ay += -s * py;
       }
       if constexpr (Transport::kOn) {
         // div A in the formulation's shape, -A in the place of p I.
         const double *qxx = qxx_.data(), *qxy = qxy_.data(), *qyx = qyx_.data(), *qyy = qyy_.data();
         using PG = PressureGradient;
-        ax += PG::coefficient(qxx[a], ia, gather(qxx, idx), ib, mb) * gx +
-              PG::coefficient(qxy[a], ia, gather(qxy, idx), ib, mb) * gy;
-        ay += PG::coefficient(qyx[a], ia, gather(qyx, idx), ib, mb) * gx +
-              PG::coefficient(qyy[a], ia, gather(qyy, idx), ib, mb) * gy;
+        ax += PG::coefficient(qxx[a], ia, gather(qxx, idx), ib, mb) * px +
+              PG::coefficient(qxy[a], ia, gather(qxy, idx), ib, mb) * py;
+        ay += PG::coefficient(qyx[a], ia, gather(qyx, idx), ib, mb) * px +
+              PG::coefficient(qyy[a], ia, gather(qyy, idx), ib, mb) * py;
       }
       drho += mb * ((ua - gather(u, idx)) * gx + (va - gather(v, idx)) * gy);
       const Vec vb = mb * ib;
@@ -211,7 +223,22 @@ class PairLoop final : public ForceEvaluator {
     return {reduce(ax), reduce(ay), reduce(drho), reduce(bx), reduce(by)};
   }
 
-  template <bool kViscous>
+  // The self pair b = a of the corrected pressure and div A terms: grad^ W_aa
+  // = W(0) c_a by (83) (the plain gradient of W_aa is zero).
+  void add_corrected_self_pair(int a, double ma, double& ax, double& ay) const {
+    using PG = PressureGradient;
+    const double gx = k_.w(0.0) * correction_.cx[a], gy = k_.w(0.0) * correction_.cy[a];
+    const double ia = inv_rho_[a];
+    const double s = PG::coefficient(q_[a], ia, q_[a], ia, ma);
+    ax += -s * gx;
+    ay += -s * gy;
+    if constexpr (Transport::kOn) {
+      ax += PG::coefficient(qxx_[a], ia, qxx_[a], ia, ma) * gx + PG::coefficient(qxy_[a], ia, qxy_[a], ia, ma) * gy;
+      ay += PG::coefficient(qyx_[a], ia, qyx_[a], ia, ma) * gx + PG::coefficient(qyy_[a], ia, qyy_[a], ia, ma) * gy;
+    }
+  }
+
+  template <bool kViscous, bool kCorrected>
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int nf = P.fluid;
     const bool continuity = prm_.density == DensityMethod::Continuity;
@@ -221,18 +248,19 @@ class PairLoop final : public ForceEvaluator {
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const double ua = u[a], va = v[a];
-      const PairSums fluid = sum_pairs<kViscous>(
+      PairSums fluid = sum_pairs<kViscous, kCorrected>(
           P, a, row.begin, static_cast<int>(row.fluid_end - row.begin),
           [&](const int* idx, int, const Vec&, const Vec&, Vec& du, Vec& dv) {
             du = ua - gather(u, idx);
             dv = va - gather(v, idx);
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
-      const PairSums wall = sum_pairs<kViscous>(
+      const PairSums wall = sum_pairs<kViscous, kCorrected>(
           P, a, row.fluid_end, walls,
           [&](const int* idx, int valid, const Vec& dx, const Vec& dy, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
           });
+      if constexpr (kCorrected) add_corrected_self_pair(a, P.m[a], fluid.ax, fluid.ay);
       P.ax[a] = fluid.ax + wall.ax + prm_.gx;
       P.ay[a] = fluid.ay + wall.ay + prm_.gy;
       P.drho[a] = continuity ? fluid.drho + wall.drho : 0.0;
@@ -258,6 +286,7 @@ class PairLoop final : public ForceEvaluator {
   double tau_ = 0.0;  // the step dt of the transport velocity [s]
   Eigen::ArrayXd inv_rho_, q_, seen_u_, seen_v_;  // per-particle scratch, sized once
   Eigen::ArrayXd qxx_, qxy_, qyx_, qyy_;          // A's particle terms (transport velocity only)
+  KernelGradientCorrection correction_;           // sph.gradient_correction: bonet_lok only
   ImplicitViscosity<Kernel, Wall> implicit_;      // time.viscous: implicit only
 };
 

@@ -8,7 +8,8 @@
 // (sph/simd.hpp).
 // The equations: docs/physics.md eqs. (9)-(26); with
 // `sph.regularisation: transport_velocity` also (52)-(55)
-// (sph/transport_velocity.hpp), a fourth template parameter.
+// (sph/transport_velocity.hpp), a fourth template parameter; with
+// `sph.gradient_correction: bonet_lok` (80)-(84) (sph/gradient_correction.hpp).
 #pragma once
 
 #include "sph/boundary.hpp"
@@ -38,6 +39,9 @@ struct ForceParams {
   // false with time.viscous: implicit: evaluate() leaves the viscous term
   // (19) out and viscous_step() takes it implicitly
   bool explicit_viscosity = true;
+  // sph.gradient_correction: bonet_lok, the pressure term's kernel gradient
+  // corrected (sph/gradient_correction.hpp)
+  bool gradient_correction = false;
 };
 
 // What one implicit viscous step did (sph/implicit_viscosity.hpp).

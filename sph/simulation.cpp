@@ -23,6 +23,7 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.transport_velocity = c.sph.regularisation == RegularisationKind::TransportVelocity;
   p.transport_pressure = c.resolved_transport_pressure();
   p.explicit_viscosity = c.time.viscous == ViscousKind::Explicit;
+  p.gradient_correction = c.sph.gradient_correction == GradientCorrectionKind::BonetLok;
   return p;
 }
 std::optional<ParticleShifting> shifting(const Config& c, double h) {

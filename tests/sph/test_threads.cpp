@@ -38,5 +38,9 @@ TEST(Threads, ImplicitViscousStepIsBitIdenticalOnOneAndTwoThreads) {
 TEST(Threads, TransportVelocityIsBitIdenticalOnOneAndTwoThreads) {
   expect_identical("poiseuille", {"sph.regularisation=transport_velocity"});
 }
+TEST(Threads, GradientCorrectionIsBitIdenticalOnOneAndTwoThreads) {
+  expect_identical("poiseuille", {"sph.gradient_correction=bonet_lok"});
+  expect_identical("cylinder_lattice_re003", {"sph.gradient_correction=bonet_lok"});
+}
 
 }  // namespace
