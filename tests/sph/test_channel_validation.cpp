@@ -1,8 +1,8 @@
 // Validation at Morris's 50 particles across with the shipped defaults
 // (labelled `validation`: about a minute each on a free core), and the
 // order of convergence with resolution. Issue 11's targets: Linf <= 0.1 %
-// (Poiseuille) and <= 0.02 % (Couette) at 50 across; docs/validation.md,
-// "Channel convergence", has the measured values.
+// (Poiseuille) and <= 0.02 % (Couette) at 50 across, <= 0.03 % (Poiseuille)
+// at 100; docs/validation.md, "Channel convergence", has the measured values.
 #include "channel_run.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,10 @@ namespace {
 
 TEST(Validation, Poiseuille50AcrossSteady) {
   EXPECT_LT(run_channel("poiseuille", {}).linf_rel, 0.001);
+}
+// Issue 11's target at 100 across, Linf <= 0.03 % (about 4 min of a core).
+TEST(Validation, Poiseuille100AcrossSteady) {
+  EXPECT_LT(run_channel("poiseuille", {"geometry.particles_across=100"}).linf_rel, 0.0003);
 }
 TEST(Validation, Poiseuille50AcrossEarly) {
   EXPECT_LT(run_channel("poiseuille", {"time.t_end=0.05"}).linf_rel, 0.0015);

@@ -1,5 +1,5 @@
-// Both shipped cylinder-lattice configs run to steady state without
-// diverging (labelled `validation`: a few minutes each on one core).
+// Both shipped cylinder-lattice configs hold a steady flux over long runs
+// (labelled `validation`: about 5 min each on one core).
 #include "sph/lattice_flow.hpp"
 #include "sph/simulation.hpp"
 
@@ -11,33 +11,13 @@
 
 namespace {
 
-struct Outcome {
-  sph::LatticeFlow flow;
-  double steady_change;
-  bool finite;
-  double density_variation;
-};
-
-Outcome run_to_end(const std::string& name) {
+// Issue 11's Done-when for a shipped lattice run to its t_end (at least
+// min_t_end): over the last third the flux stays within 0.5 %, the density
+// within 1 % of rho0, and the flux is within 2 % of Sangani & Acrivos
+// (1982) (docs/physics.md eq. (42)), whose value for the config is sa_expected.
+void expect_long_run_holds(const std::string& name, double min_t_end, double sa_expected) {
   sph::Simulation sim(sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/" + name + ".yaml"));
-  sph::SteadyStateIndicator steady;
-  while (!sim.finished()) {
-    sim.advance();
-    if (sim.step() % 10 == 0)
-      steady.add(sim.time(), sph::lattice_flow(sim.particles(), sim.config()).superficial_velocity);
-  }
-  const auto d = sim.diagnostics();
-  return {sph::lattice_flow(sim.particles(), sim.config()), steady.relative_change(), d.finite,
-          d.max_density_variation};
-}
-
-// Issue 11's Done-when, with the shipped Re = 0.03 defaults at 2e-3 m and
-// their t_end = 1000 s (about 5 min of one core): over the last third the
-// flux stays within 0.5 %, the density within 1 % of rho0, and the flux is
-// within 2 % of Sangani & Acrivos (1982) (docs/physics.md eq. (42)).
-TEST(LatticeValidation, Re003HoldsSanganiAcrivosFluxOverALongRun) {
-  sph::Simulation sim(sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/cylinder_lattice_re003.yaml"));
-  ASSERT_GE(sim.config().time.t_end, 1000.0);
+  ASSERT_GE(sim.config().time.t_end, min_t_end);
   sph::History history;
   double density_variation = 0;  // max over the last third
   while (!sim.finished()) {
@@ -55,22 +35,26 @@ TEST(LatticeValidation, Re003HoldsSanganiAcrivosFluxOverALongRun) {
   const double L = sim.config().geometry.cell, a = sim.config().geometry.radius;
   const double sa = sim.config().forcing.body_force * L * L /
                     (sim.config().fluid.nu * sph::sangani_acrivos_drag(M_PI * a * a / (L * L)));
-  EXPECT_NEAR(sa, 1.650e-4, 0.001e-4);
+  EXPECT_NEAR(sa, sa_expected, 1e-3 * sa_expected);
   EXPECT_LT(spread, 0.005);
   EXPECT_LT(density_variation, 0.01);
   EXPECT_NEAR(f.superficial_velocity, sa, 0.02 * sa);
-  std::printf("U_s = %.4g m/s (SA %.4g), flux_spread_last_third = %.3g, max density variation (last third) = %.3g\n",
-              f.superficial_velocity, sa, spread, density_variation);
+  std::printf("%s: U_s = %.4g m/s (SA %.4g), flux_spread_last_third = %.3g, max density variation (last third) = %.3g\n",
+              name.c_str(), f.superficial_velocity, sa, spread, density_variation);
 }
 
-TEST(LatticeValidation, Re1ReachesSteadyState) {
-  const Outcome o = run_to_end("cylinder_lattice");
-  EXPECT_TRUE(o.finite);
-  EXPECT_LT(o.density_variation, 0.1);
-  // At c = 5.77e-4 m/s the flux keeps a weak acoustic wobble of about 1 %
-  // (measured 2.5e-3 at t = 3000 s, 9.0e-3 at 4500 s).
-  EXPECT_LT(o.steady_change, 2e-2);
-  EXPECT_GT(o.flow.superficial_velocity, 0.0);
+// The shipped Re = 0.03 defaults at 2e-3 m and their t_end = 1000 s (about
+// 5 min of one core).
+TEST(LatticeValidation, Re003HoldsSanganiAcrivosFluxOverALongRun) {
+  expect_long_run_holds("cylinder_lattice_re003", 1000.0, 1.650e-4);
+}
+
+// The Re = 1 case (Re = U_s a / nu = 0.98) to t_end = 13 500 s, 34 viscous
+// times a^2 / nu (about 5 min of one core). Sangani & Acrivos's value is the
+// Stokes limit; at this Re the flux is measured 0.55 % below it
+// (docs/validation.md, "Cylinder lattice (Re = 1)").
+TEST(LatticeValidation, Re1HoldsItsFluxOverALongRun) {
+  expect_long_run_holds("cylinder_lattice", 13500.0, 4.951e-5);
 }
 
 }  // namespace

@@ -25,7 +25,9 @@ TEST(StokesCavityReference, OneClockwiseEddyWithCounterRotatingCornerEddies) {
   // bottom corners, where creeping flow has Moffatt's counter-rotating eddies.
   for (int j = 1; j < 32; ++j)
     for (int i = 1; i < 32; ++i)
-      if (j >= 8 || (i >= 8 && i <= 24)) EXPECT_LT(s.psi(i, j), 0.0) << i << "," << j;
+      if (j >= 8 || (i >= 8 && i <= 24)) {
+        EXPECT_LT(s.psi(i, j), 0.0) << i << "," << j;
+      }
   EXPECT_GT(s.psi(1, 1), 0.0);
   EXPECT_GT(s.psi(31, 1), 0.0);
 }
