@@ -21,9 +21,11 @@ sph:
   # Adami's wall pressure with the wall velocity of a quadratic fit along the
   # normal (docs/physics.md sec. 24) and a vanishing eta h^2 in the viscous
   # term: with the former defaults (adami, eta = 0.01) the error stopped
-  # falling with resolution (docs/validation.md, "Channel convergence").
+  # falling with resolution (docs/validation.md, "Channel convergence"); eta
+  # = 1e-6 still left a bias of about 6e-7 of the peak, 1e-8 (the smallest
+  # the key takes) leaves none measurable.
   wall: adami_quadratic
-  viscosity_eta: 1.0e-6
+  viscosity_eta: 1.0e-8
   # Bonet & Lok's kernel gradient correction in the pressure term (docs/physics.md
   # sec. 26): without it the asymmetric form's lattice sum of the shearing rows
   # left a floor of 0.03 % in Linf at every resolution (docs/validation.md,
