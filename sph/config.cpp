@@ -55,12 +55,6 @@ void validate(const Config& c, const schema::YamlReader& r) {
                                                                       : "geometry.particles_across",
            "makes about " + schema::round_figure(particles) + " particles; this host takes at most " +
                schema::round_figure(most) + " (" + schema::describe_particle_budget() + ")");
-  // Measured: the quadratic fit's wall velocity, lagged a step of the
-  // implicit dt, feeds the fluid back explicitly and the run does not settle
-  // (Poiseuille Linf 93 % at 50 across); docs/physics.md sec. 24.
-  if (c.time.viscous == ViscousKind::Implicit && c.sph.wall == WallKind::AdamiQuadratic)
-    r.fail("time.viscous", "implicit does not work with sph.wall: adami_quadratic yet (its lagged wall "
-                           "velocity does not settle); use sph.wall: adami or morris, or time.viscous: explicit");
   if (c.time.dt && !(c.time.t_end / *c.time.dt <= kMaxSteps))
     r.fail("time.dt", "time.t_end / time.dt is " + schema::round_figure(c.time.t_end / *c.time.dt) +
                           " steps; at most " + schema::round_figure(kMaxSteps));

@@ -181,8 +181,9 @@ struct TimeConfig {
   IntegratorKind integrator = IntegratorKind::Midpoint;
   // explicit: the viscous term in the force evaluation, under the limit
   // 0.125 h^2/nu; implicit: a backward-Euler viscous step after each step
-  // (sph/implicit_viscosity.hpp), solved by conjugate gradients to a relative
-  // residual of viscous_tolerance in at most viscous_max_iterations
+  // (sph/implicit_viscosity.hpp), solved by conjugate gradients (BiCGSTAB
+  // with sph.wall: adami_quadratic) to a relative residual of
+  // viscous_tolerance in at most viscous_max_iterations
   ViscousKind viscous = ViscousKind::Explicit;
   double viscous_theta = 1.0;       // implicit share theta: 1 backward Euler, 0.5 Crank-Nicolson [-]
   double viscous_tolerance = 1e-8;   // [-]

@@ -46,7 +46,7 @@ struct ForceParams {
 
 // What one implicit viscous step did (sph/implicit_viscosity.hpp).
 struct ViscousSolve {
-  int iterations = 0;     // conjugate-gradient iterations
+  int iterations = 0;     // conjugate-gradient (BiCGSTAB with adami_quadratic) iterations
   double residual = 0.0;  // |b - A x| / |b| at the end [-]
   bool converged = true;  // residual <= tolerance within the iteration cap
 };

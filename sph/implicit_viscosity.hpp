@@ -1,7 +1,8 @@
 // The implicit viscous step (`time.viscous: implicit`, docs/physics.md sec. 22,
-// eqs. (61)-(66)): a backward-Euler step of the Morris, Fox & Zhu viscous
-// term (19), solved matrix-free by Jacobi-preconditioned conjugate gradients
-// over the neighbour lists, as in Weiler, Koschier, Brand & Bender (2018),
+// eqs. (61)-(66) and (85)-(88)): a backward-Euler step of the Morris, Fox &
+// Zhu viscous term (19), solved matrix-free by Jacobi-preconditioned
+// conjugate gradients (BiCGSTAB with the quadratic wall, below) over the
+// neighbour lists, as in Weiler, Koschier, Brand & Bender (2018),
 // "A physically consistent implicit viscosity solver for SPH fluids",
 // Computer Graphics Forum 37(2) 145-155 (docs/references.md [WKBB18]), who
 // solve their own SPH Laplacian the same way; here the operator is (19), so
@@ -54,13 +55,40 @@
 // matrix unsymmetric. At a steady state v^n = v^{n+1} and the lag vanishes
 // (the mirror of the integrator's last evaluation would not do: it sees v*,
 // which differs from the steady v by dt times the inviscid acceleration,
-// and shifts the steady profile). The geometry (r, rho) is that of the last evaluation:
+// and shifts the steady profile).
+//
+// Quadratic walls (sph.wall: adami_quadratic, docs/physics.md eqs.
+// (85)-(88)): their boundary velocity is a least-squares fit, linear in the
+// fluid velocities, v_B = base_B + sum_f c_Bf v_f (85). Lagged a step like
+// Adami's it did not settle (Poiseuille Linf 93 % at 50 across): the fit
+// continues the first rows' velocities to boundary rows up to 3.5 dx deep,
+// so a boundary row's weights sum to -1.34 down to -15.0 on the channels'
+// lattice (Adami's mirror: exactly -1), and with dt >> h^2 / nu the lagged
+// step is a block-Jacobi sweep whose fluid -> wall -> fluid gain exceeds
+// one. So the fit enters the operator:
+//   (A x)_a = (64)_a + theta dt sum_B k_aB sum_f c_Bf x_f                    (86)
+// with g = 1 and w_aB = theta base_B + (1 - theta) v_B(v^n) on the right
+// (87). (86) is not symmetric (c_Bf != c_Ba k_fB / k_aB), so conjugate
+// gradients do not apply; it is solved by Jacobi-preconditioned BiCGSTAB
+// (van der Vorst 1992, docs/references.md [V92]), two applications of (86)
+// an iteration, each a pass over the boundary rows (the fit of the iterate,
+// sum_f c_Bf x_f, from stored c_Bf) and one over the fluid rows. An outer
+// fixed-point iteration (fit, CG solve, fit again) would be the lagged
+// sweep repeated within the step, with the same gain. The
+// Adami and Morris walls keep conjugate gradients, unchanged. At a steady
+// state (66) gives a_inviscid + VI(v) = 0 with the fit of v itself: the
+// explicit scheme's steady state (the fit's weights reproduce (72)-(74) to
+// round-off).
+//
+// The geometry (r, rho) is that of the last evaluation:
 // the step's final state for the midpoint rule, the half step for the
 // leapfrog (positions are the final ones).
 //
 // Cost: one pass computes k_ab dt for every fluid-fluid list entry (stored,
 // reused by every CG iteration) and the wall parts; each iteration is one
-// gather pass over the fluid part of the rows plus two vector updates. Rows
+// gather pass over the fluid part of the rows plus two vector updates (with
+// the quadratic wall: the fit's weights c_Bf stored in the boundary rows'
+// slots, and two applications of (86) a BiCGSTAB iteration). Rows
 // are gathers (each particle writes only its own slots), OpenMP over fixed
 // blocks of particles whose partial dot products are summed in block order:
 // bit-identical on any thread count. No allocation once sized.
@@ -91,8 +119,13 @@ class ImplicitViscosity {
       if (a->size() != n) a->setZero(n);
     un_ = P.u;  // v^n for the explicit share of the theta scheme; no allocation once sized
     vn_ = P.v;
+    if constexpr (!kFit) {
 #pragma omp parallel for schedule(static)
-    for (int w = P.fluid; w < n; ++w) Wall::mirrored_velocity(ctx, P, grid, w, lag_u_[w], lag_v_[w]);
+      for (int w = P.fluid; w < n; ++w) Wall::mirrored_velocity(ctx, P, grid, w, lag_u_[w], lag_v_[w]);
+    } else {
+      (void)ctx;  // the fit is taken inside the operator: nothing to lag
+      (void)grid;
+    }
   }
 
   // Replaces the fluid velocities v* in P by v^{n+1} of (66), adds the
@@ -105,6 +138,12 @@ class ImplicitViscosity {
     const int nf = P.fluid;
     size(P, grid);
     assemble(ctx, P, grid, inv_rho, dt, theta);
+    if constexpr (kFit) {
+      const ViscousSolve out = bicgstab(grid, nf, P.size(), tolerance, max_iterations);
+      ghosts(grid, nf, P.size(), xu_.data(), xv_.data());  // the fit of the solution, for (66)
+      finish(P, grid, dt);
+      return out;
+    }
     const int blocks = block_count(nf);
     // r = b - A x0 with x0 = v*, p = z = r / diag.
 #pragma omp parallel for schedule(static)
@@ -121,9 +160,9 @@ class ImplicitViscosity {
         rr += ru_[a] * ru_[a] + rv_[a] * rv_[a];
         bb += bu_[a] * bu_[a] + bv_[a] * bv_[a];
       }
-      partial_[3 * k] = rz;
-      partial_[3 * k + 1] = rr;
-      partial_[3 * k + 2] = bb;
+      partial_[kSlots * k] = rz;
+      partial_[kSlots * k + 1] = rr;
+      partial_[kSlots * k + 2] = bb;
     }
     double rz = sum(blocks, 0), rr = sum(blocks, 1);
     const double bb = sum(blocks, 2), target = tolerance * tolerance * bb;
@@ -137,7 +176,7 @@ class ImplicitViscosity {
           apply(grid, a, pu_.data(), pv_.data(), qu_[a], qv_[a]);
           pq += pu_[a] * qu_[a] + pv_[a] * qv_[a];
         }
-        partial_[3 * k] = pq;
+        partial_[kSlots * k] = pq;
       }
       const double alpha = rz / sum(blocks, 0);
 #pragma omp parallel for schedule(static)
@@ -151,8 +190,8 @@ class ImplicitViscosity {
           rz_k += jacobi_[a] * (ru_[a] * ru_[a] + rv_[a] * rv_[a]);
           rr_k += ru_[a] * ru_[a] + rv_[a] * rv_[a];
         }
-        partial_[3 * k] = rz_k;
-        partial_[3 * k + 1] = rr_k;
+        partial_[kSlots * k] = rz_k;
+        partial_[kSlots * k + 1] = rr_k;
       }
       const double rz_next = sum(blocks, 0);
       rr = sum(blocks, 1);
@@ -172,7 +211,9 @@ class ImplicitViscosity {
   }
 
  private:
+  static constexpr int kSlots = 3;     // dot products a block
   static constexpr int kBlock = 256;  // particles a block: the unit of the fixed-order sums
+  static constexpr bool kFit = ImplicitFit<Wall>::value;  // the wall's fit inside the operator
   static int block_count(int nf) { return (nf + kBlock - 1) / kBlock; }
 
   void size(const Particles& P, const NeighborGrid& grid) {
@@ -181,10 +222,13 @@ class ImplicitViscosity {
                               &wall_gain_, &wall_u_, &wall_v_, &lag_u_, &lag_v_, &un_, &vn_, &explicit_u_,
                               &explicit_v_})
       if (a->size() != n) a->setZero(n);  // boundary slots stay zero: rows read them past their end
+    if constexpr (kFit)
+      for (Eigen::ArrayXd* a : {&hu_, &hv_, &su_, &sv_, &tu_, &tv_, &zu_, &zv_, &gu_, &gv_, &base_u_, &base_v_})
+        if (a->size() != n) a->setZero(n);
     const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
     if (coef_.capacity() < entries) coef_.reserve(entries + entries / 4);  // lists grow a little at rebuilds
     coef_.resize(std::max(coef_.size(), entries));
-    partial_.resize(3 * static_cast<size_t>(block_count(P.fluid)));
+    partial_.resize(kSlots * static_cast<size_t>(block_count(P.fluid)));
   }
 
   // theta dt k_ab of every fluid-fluid entry (63), the wall parts, the
@@ -199,6 +243,14 @@ class ImplicitViscosity {
     const double nu = ctx.params.nu, eps_h2 = ctx.params.viscosity_eta * ctx.params.h * ctx.params.h;
     const double r2_floor = 1e-12 * ctx.params.h * ctx.params.h;  // as in the pair loop
     const int* base = grid.row(0).begin;
+    if constexpr (kFit) {
+      // The fit's weights c_wf into w's row slots, its base, and the fit of
+      // v^n (gu_, gv_) for the explicit share (87).
+#pragma omp parallel for schedule(static)
+      for (int w = nf; w < P.size(); ++w)
+        Wall::fit_weights(ctx, P, grid, w, coef_.data() + (grid.row(w).begin - base), base_u_[w], base_v_[w]);
+      ghosts(grid, nf, P.size(), un, vn);
+    }
     // dt k_ab; equal for (a, b) and (b, a) to the last bit: every factor is.
     auto coefficient = [&](int a, int b, double& dx, double& dy) {
       dx = x[a] - x[b];
@@ -221,11 +273,19 @@ class ImplicitViscosity {
       }
       for (const int* j = row.fluid_end; j != row.end; ++j) {
         const double k = coefficient(a, *j, dx, dy);
-        double g, cu, cv;
-        Wall::implicit_split(ctx, P, a, *j, dx, dy, lag_u, lag_v, g, cu, cv);
-        gain += k * g;
-        wu += k * cu;
-        wv += k * cv;
+        if constexpr (kFit) {  // g = 1, w = theta base + (1 - theta) v_B(v^n); theta dt k_aB by entry
+          const int b = *j;
+          coef_[j - base] = theta * k;
+          gain += k;
+          wu += k * (theta * base_u_[b] + (1.0 - theta) * (base_u_[b] + gu_[b]));
+          wv += k * (theta * base_v_[b] + (1.0 - theta) * (base_v_[b] + gv_[b]));
+        } else {
+          double g, cu, cv;
+          Wall::implicit_split(ctx, P, a, *j, dx, dy, lag_u, lag_v, g, cu, cv);
+          gain += k * g;
+          wu += k * cu;
+          wv += k * cv;
+        }
       }
       wall_gain_[a] = theta * gain;  // theta dt sum_B k_aB g_aB
       wall_u_[a] = wu - (1.0 - theta) * gain * un[a];  // dt sum_B k_aB w_aB less the explicit share
@@ -277,7 +337,13 @@ class ImplicitViscosity {
         fu += e * (xa - xu_[*j]);
         fv += e * (ya - xv_[*j]);
       }
-      const double wall_u = wall_gain_[a] * xa - wall_u_[a], wall_v = wall_gain_[a] * ya - wall_v_[a];
+      double wall_u = wall_gain_[a] * xa - wall_u_[a], wall_v = wall_gain_[a] * ya - wall_v_[a];
+      if constexpr (kFit) {  // less theta dt sum_B k_aB (fit of x)_B, from ghosts() of the solution
+        double cu, cv;
+        coupling(grid, a, cu, cv);
+        wall_u -= cu;
+        wall_v -= cv;
+      }
       const double inv_m = 1.0 / P.m[a];
       const double du = inv_m * (fu + explicit_u_[a] + wall_u), dv = inv_m * (fv + explicit_v_[a] + wall_v);
       P.u[a] += du;
@@ -291,8 +357,142 @@ class ImplicitViscosity {
 
   double sum(int blocks, int which) const {
     double s = 0;
-    for (int k = 0; k < blocks; ++k) s += partial_[3 * k + which];
+    for (int k = 0; k < blocks; ++k) s += partial_[kSlots * k + which];
     return s;
+  }
+
+  // (kFit) The fit's linear part sum_f c_wf s_f of every boundary particle w
+  // into gu_, gv_ (85); each w's own slots, in its row's order.
+  void ghosts(const NeighborGrid& grid, int nf, int n, const double* su, const double* sv) {
+    const int* base = grid.row(0).begin;
+#pragma omp parallel for schedule(static)
+    for (int w = nf; w < n; ++w) {
+      const NeighborGrid::Row row = grid.row(w);
+      const double* c = coef_.data() + (row.begin - base);
+      double gu = 0, gv = 0;
+      for (const int* j = row.begin; j != row.end; ++j, ++c) {
+        gu += *c * su[*j];
+        gv += *c * sv[*j];
+      }
+      gu_[w] = gu;
+      gv_[w] = gv;
+    }
+  }
+
+  // (kFit) theta dt sum_B k_aB (gu_, gv_)_B: the boundary columns of (86).
+  void coupling(const NeighborGrid& grid, int a, double& cu, double& cv) const {
+    const NeighborGrid::Row row = grid.row(a);
+    const double* e = coef_.data() + (row.fluid_end - grid.row(0).begin);
+    cu = 0;
+    cv = 0;
+    for (const int* j = row.fluid_end; j != row.end; ++j, ++e) {
+      cu += *e * gu_[*j];
+      cv += *e * gv_[*j];
+    }
+  }
+
+  // (kFit) (A s)_a of (86) into (au, av) for every fluid a, with the dot
+  // products (r0 . As, As . As, As . t) of each block in partial_: the ghost
+  // pass, then the fluid rows. t may be null (then only r0 . As).
+  void apply_fit(const NeighborGrid& grid, int nf, int n, const double* su, const double* sv, double* au,
+                 double* av, const double* tu, const double* tv) {
+    ghosts(grid, nf, n, su, sv);
+    const int blocks = block_count(nf);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < blocks; ++k) {
+      double r0q = 0, qq = 0, qt = 0;
+      for (int a = k * kBlock, end = std::min(nf, a + kBlock); a < end; ++a) {
+        double cu, cv;
+        apply(grid, a, su, sv, au[a], av[a]);
+        coupling(grid, a, cu, cv);
+        au[a] += cu;
+        av[a] += cv;
+        r0q += hu_[a] * au[a] + hv_[a] * av[a];
+        qq += au[a] * au[a] + av[a] * av[a];
+        if (tu) qt += au[a] * tu[a] + av[a] * tv[a];
+      }
+      partial_[kSlots * k] = r0q;
+      partial_[kSlots * k + 1] = qq;
+      partial_[kSlots * k + 2] = qt;
+    }
+  }
+
+  // (kFit) Jacobi-preconditioned BiCGSTAB (van der Vorst 1992, eq. (88)) on
+  // (86) from x = v*, to the bound (65); u and v stacked. Arrays: r (ru_),
+  // the shadow residual r0 (hu_), p (pu_), v = A K^-1 p (qu_), s (su_),
+  // t = A K^-1 s (tu_), K^-1 p and K^-1 s (zu_).
+  ViscousSolve bicgstab(const NeighborGrid& grid, int nf, int n, double tolerance, int max_iterations) {
+    const int blocks = block_count(nf);
+    ghosts(grid, nf, n, xu_.data(), xv_.data());
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < blocks; ++k) {  // r = r0 = p = b - A x
+      double rr = 0, bb = 0;
+      for (int a = k * kBlock, end = std::min(nf, a + kBlock); a < end; ++a) {
+        double au, av, cu, cv;
+        apply(grid, a, xu_.data(), xv_.data(), au, av);
+        coupling(grid, a, cu, cv);
+        ru_[a] = hu_[a] = pu_[a] = bu_[a] - au - cu;
+        rv_[a] = hv_[a] = pv_[a] = bv_[a] - av - cv;
+        rr += ru_[a] * ru_[a] + rv_[a] * rv_[a];
+        bb += bu_[a] * bu_[a] + bv_[a] * bv_[a];
+      }
+      partial_[kSlots * k] = rr;
+      partial_[kSlots * k + 1] = bb;
+    }
+    double rr = sum(blocks, 0), rho = rr;
+    const double bb = sum(blocks, 1), target = tolerance * tolerance * bb;
+    ViscousSolve out;
+    while (rr > target && out.iterations < max_iterations && rho != 0) {
+      ++out.iterations;
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < nf; ++a) {
+        zu_[a] = jacobi_[a] * pu_[a];
+        zv_[a] = jacobi_[a] * pv_[a];
+      }
+      apply_fit(grid, nf, n, zu_.data(), zv_.data(), qu_.data(), qv_.data(), nullptr, nullptr);
+      const double r0v = sum(blocks, 0);
+      if (r0v == 0) break;
+      const double alpha = rho / r0v;
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < nf; ++a) {  // x += alpha K^-1 p, s = r - alpha v, K^-1 s
+        xu_[a] += alpha * zu_[a];
+        xv_[a] += alpha * zv_[a];
+        su_[a] = ru_[a] - alpha * qu_[a];
+        sv_[a] = rv_[a] - alpha * qv_[a];
+        zu_[a] = jacobi_[a] * su_[a];
+        zv_[a] = jacobi_[a] * sv_[a];
+      }
+      apply_fit(grid, nf, n, zu_.data(), zv_.data(), tu_.data(), tv_.data(), su_.data(), sv_.data());
+      const double tt = sum(blocks, 1), ts = sum(blocks, 2);
+      const double omega = tt > 0 ? ts / tt : 0.0;
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < blocks; ++k) {  // x += omega K^-1 s, r = s - omega t
+        double rr_k = 0, r0r = 0;
+        for (int a = k * kBlock, end = std::min(nf, a + kBlock); a < end; ++a) {
+          xu_[a] += omega * zu_[a];
+          xv_[a] += omega * zv_[a];
+          ru_[a] = su_[a] - omega * tu_[a];
+          rv_[a] = sv_[a] - omega * tv_[a];
+          rr_k += ru_[a] * ru_[a] + rv_[a] * rv_[a];
+          r0r += hu_[a] * ru_[a] + hv_[a] * rv_[a];
+        }
+        partial_[kSlots * k] = rr_k;
+        partial_[kSlots * k + 1] = r0r;
+      }
+      rr = sum(blocks, 0);
+      const double rho_next = sum(blocks, 1);
+      if (rr <= target || omega == 0) break;
+      const double beta = (rho_next / rho) * (alpha / omega);
+      rho = rho_next;
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < nf; ++a) {  // p = r + beta (p - omega v)
+        pu_[a] = ru_[a] + beta * (pu_[a] - omega * qu_[a]);
+        pv_[a] = rv_[a] + beta * (pv_[a] - omega * qv_[a]);
+      }
+    }
+    out.residual = bb > 0 ? std::sqrt(rr / bb) : 0.0;
+    out.converged = rr <= target;
+    return out;
   }
 
   std::vector<double, AlignedAllocator<double>> coef_;  // dt k_ab by list entry (fluid-fluid entries)
@@ -302,6 +502,9 @@ class ImplicitViscosity {
   Eigen::ArrayXd lag_u_, lag_v_;                // lag_walls(): boundary particles' lagged velocity
   Eigen::ArrayXd un_, vn_;                      // lag_walls(): v^n
   Eigen::ArrayXd explicit_u_, explicit_v_;      // (1 - theta) dt sum_b k_ab (v^n_a - v^n_b)
+  // kFit only: BiCGSTAB's shadow residual (h), s, t, K^-1 p or K^-1 s (z);
+  // the fit's linear part of the last ghosts() (g) and its base (85).
+  Eigen::ArrayXd hu_, hv_, su_, sv_, tu_, tv_, zu_, zv_, gu_, gv_, base_u_, base_v_;
 };
 
 }  // namespace sph

@@ -126,7 +126,7 @@ void Simulation::viscous_step(Particles& P, double dt) {
   if (!s.converged) {
     char text[256];
     std::snprintf(text, sizeof text,
-                  "implicit viscous step %ld: conjugate gradients left a relative residual of %.3g after %d "
+                  "implicit viscous step %ld: the linear solver left a relative residual of %.3g after %d "
                   "iterations (time.viscous_tolerance %g, time.viscous_max_iterations %d)",
                   step_ + 1, s.residual, s.iterations, c.viscous_tolerance, c.viscous_max_iterations);
     throw ViscousSolveError(text);

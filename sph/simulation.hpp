@@ -16,7 +16,8 @@
 
 namespace sph {
 
-// The implicit viscous step's conjugate gradients did not converge
+// The implicit viscous step's linear solve (conjugate gradients; BiCGSTAB
+// with sph.wall: adami_quadratic) did not converge
 // (time.viscous_tolerance within time.viscous_max_iterations).
 class ViscousSolveError : public std::runtime_error {
  public:

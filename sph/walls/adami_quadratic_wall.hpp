@@ -12,7 +12,9 @@
 // curvature. A velocity that equals v_wall on the wall and is quadratic in
 // the distance from it (Couette, Poiseuille) is continued exactly to every
 // boundary particle; Adami's 2 v_wall - vbar (24) is exact only for a linear
-// one whose Shepard average sits at distance d_w.
+// one whose Shepard average sits at distance d_w. The implicit viscous step
+// takes this velocity as the linear map (85) of the fluid velocities inside
+// its operator (fit_weights(), docs/physics.md sec. 22).
 #pragma once
 
 #include "sph/walls/adami_wall.hpp"
@@ -67,18 +69,55 @@ struct AdamiQuadraticWall : ShowsSeenVelocity {
     seen_v = P.wall_v[w - nf];
   }
 
-  // The velocity part of update() alone, for the implicit step; the solid's
-  // velocity where w has no fluid neighbour, as update() leaves it.
+  // The implicit viscous step takes this wall's velocity inside its operator
+  // (sph/implicit_viscosity.hpp, docs/physics.md eqs. (85)-(88)), through
+  // fit_weights(), not lagged: lagged a step of the implicit dt the fit does
+  // not settle.
+  static constexpr bool kImplicitFit = true;
+
+  // The fit (72)-(74) of boundary particle w as a linear map of its fluid
+  // neighbours' velocities (eq. (85)):
+  //   v_w = v_wall + sum_f c_wf (v_f - v_wall),
+  //   curved:   c_wf = W_wf [ -d_w (d_f S_4 - d_f^2 S_3) + d_w^2 (S_2 d_f^2 - S_3 d_f) ] / D,
+  //   straight: c_wf = -d_w W_wf d_f / S_2   (0 if S_2 = 0),
+  // c_wf written to c[k] for the k-th entry of w's row (the same d_f and
+  // W_wf as fitted_velocity(), which gives the same v_w to round-off); base
+  // = v_wall (1 - sum_f c_wf), so v_w = base + sum_f c_wf v_f. A row without
+  // fluid neighbours gives base = v_wall, as update() leaves it.
   template <class Kernel>
-  static void mirrored_velocity(const WallContext<Kernel>& ctx, const Particles& P, const NeighborGrid& grid,
-                                int w, double& su, double& sv) {
+  static void fit_weights(const WallContext<Kernel>& ctx, const Particles& P, const NeighborGrid& grid, int w,
+                          double* c, double& base_u, double& base_v) {
     const Solid& solid = ctx.solids[P.solid[w - P.fluid]];
-    if (grid.row(w).begin == grid.row(w).end) {
-      su = solid.vx;
-      sv = solid.vy;
-      return;
+    double nx, ny, phi;
+    solid.nearest_normal(ctx.box, P.x[w], P.y[w], nx, ny, phi);
+    const double depth = std::max(-phi, 0.0);
+    const NeighborGrid::Row row = grid.row(w);  // fluid neighbours only
+    const int count = static_cast<int>(row.end - row.begin);
+    double S[5] = {0, 0, 0, 0, 0};
+    for (int k = 0; k < count; ++k) {  // c[k] holds W_wf, then d_f, until the weights
+      const int f = row.begin[k];
+      double dx = P.x[f] - P.x[w], dy = P.y[f] - P.y[w];
+      ctx.box.min_image(dx, dy);
+      const double d = dx * nx + dy * ny + phi;
+      double dk = ctx.kernel.w(std::sqrt(dx * dx + dy * dy));
+      for (int i = 0; i < 5; ++i, dk *= d) S[i] += dk;
+      c[k] = d;
     }
-    fitted_velocity(ctx, P, grid, w, su, sv);
+    const double det = S[2] * S[4] - S[3] * S[3];
+    const bool curved = det > kMinDeterminant * S[2] * S[4];
+    double sum = 0;
+    for (int k = 0; k < count; ++k) {
+      const int f = row.begin[k];
+      double dx = P.x[f] - P.x[w], dy = P.y[f] - P.y[w];
+      ctx.box.min_image(dx, dy);
+      const double d = c[k], W = ctx.kernel.w(std::sqrt(dx * dx + dy * dy));
+      const double a = curved ? (d * S[4] - d * d * S[3]) / det : (S[2] > 0 ? d / S[2] : 0.0);
+      const double b = curved ? (S[2] * d * d - S[3] * d) / det : 0.0;
+      c[k] = W * (-a * depth + b * depth * depth);
+      sum += c[k];
+    }
+    base_u = solid.vx * (1.0 - sum);
+    base_v = solid.vy * (1.0 - sum);
   }
 
  private:

@@ -25,6 +25,15 @@
 //   template <class Kernel>
 //   static void mirrored_velocity(const WallContext<Kernel>&, const Particles&, const NeighborGrid&,
 //                                 int w, double& su, double& sv);
+// or, instead of those two, a treatment whose boundary velocity is a linear
+// map of the fluid velocities that the implicit step takes inside its
+// operator (docs/physics.md eqs. (85)-(88)) declares
+//   static constexpr bool kImplicitFit = true;
+//   // Boundary particle w: v_w = (base_u, base_v) + sum_k c[k] v_f(k), f(k)
+//   // the k-th (fluid) entry of w's row.
+//   template <class Kernel>
+//   static void fit_weights(const WallContext<Kernel>&, const Particles&, const NeighborGrid&, int w,
+//                           double* c, double& base_u, double& base_v);
 // Adding one: a header here, a WallKind value and name (sph/config.*), a
 // case of with_wall() in sph/forces.cpp, and its tests (docs/architecture.md).
 #pragma once
@@ -36,9 +45,17 @@
 #include "sph/particles.hpp"
 #include "sph/simd.hpp"
 
+#include <type_traits>
 #include <vector>
 
 namespace sph {
+
+// Whether Wall takes the implicit step's boundary velocity inside the
+// operator (Wall::kImplicitFit, see above); false where it is not declared.
+template <class Wall, class = void>
+struct ImplicitFit : std::false_type {};
+template <class Wall>
+struct ImplicitFit<Wall, std::void_t<decltype(Wall::kImplicitFit)>> : std::bool_constant<Wall::kImplicitFit> {};
 
 // What the hooks read of the pair loop, fixed at setup.
 template <class Kernel>

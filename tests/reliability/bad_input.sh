@@ -100,7 +100,6 @@ check set_viscous_tolerance_zero "--set time.viscous_tolerance|1e-15" -- solver_
 check set_viscous_tolerance_one "--set time.viscous_tolerance|0.1" -- solver_ck --config "$poi" --set sph.wall=adami --set time.viscous=implicit --set time.viscous_tolerance=1
 check set_viscous_iterations_zero "--set time.viscous_max_iterations|>= 1" -- solver_ck --config "$poi" --set time.viscous_max_iterations=0
 check set_implicit_dt_above_limit "--set time.dt|stability limit|time.viscous: implicit" -- solver_ck --config "$poi" --set sph.wall=adami --set time.viscous=implicit --set time.dt=1
-check set_implicit_quadratic_wall "time.viscous|adami_quadratic" -- solver_ck --config "$poi" --set time.viscous=implicit
 check cylinder_does_not_fit "--set geometry.radius|does not fit" -- solver_ck --config "$cyl" --set geometry.radius=0.06
 check cylinder_spacing_not_whole "--set geometry.spacing|whole fraction" -- solver_ck --config "$cyl" --set geometry.spacing=0.003
 

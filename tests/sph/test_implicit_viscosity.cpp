@@ -4,6 +4,8 @@
 // explicit viscous term, the steady channel profile and the time step, and
 // a solve that cannot converge.
 #include "sph/implicit_viscosity.hpp"
+#include "sph/kernel.hpp"
+#include "sph/walls/adami_quadratic_wall.hpp"
 #include "sph/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -40,22 +42,26 @@ struct Field {
   double explicit_limit() const { return 0.125 * setup.h * setup.h / config.fluid.nu; }
 };
 
-Field periodic_field(double perturbation) {
-  Field f{load("taylor_green", {"geometry.particles_across=20", "sph.regularisation=none",
-                                "initial.perturbation=" + std::to_string(perturbation)}),
-          {}, nullptr, nullptr, nullptr};
+Field field(sph::Config config) {
+  Field f{std::move(config), {}, nullptr, nullptr, nullptr};
   f.setup = sph::build_case(f.config);
   sph::ForceParams prm;
   prm.h = f.setup.h;
   prm.nu = f.config.fluid.nu;
   prm.rho0 = f.config.fluid.rho0;
+  prm.viscosity_eta = f.config.sph.viscosity_eta;
   prm.eos = sph::Eos{sph::EosKind::Relative, 100.0, prm.rho0, 0.0};
   prm.explicit_viscosity = false;
-  f.inviscid = sph::make_force_evaluator(f.config.sph, prm, f.setup.box, {});
+  f.inviscid = sph::make_force_evaluator(f.config.sph, prm, f.setup.box, f.setup.solids);
   prm.explicit_viscosity = true;
-  f.viscous = sph::make_force_evaluator(f.config.sph, prm, f.setup.box, {});
+  f.viscous = sph::make_force_evaluator(f.config.sph, prm, f.setup.box, f.setup.solids);
   f.grid = std::make_unique<sph::NeighborGrid>(f.setup.box, f.inviscid->support());
   return f;
+}
+
+Field periodic_field(double perturbation) {
+  return field(load("taylor_green", {"geometry.particles_across=20", "sph.regularisation=none",
+                                     "initial.perturbation=" + std::to_string(perturbation)}));
 }
 
 void add_noise(sph::Particles& P, double amplitude) {
@@ -65,6 +71,23 @@ void add_noise(sph::Particles& P, double amplitude) {
     P.u[a] += d(rng);
     P.v[a] += d(rng);
   }
+}
+
+// The largest rate |VI v| / |v| of the explicit term (19), by power
+// iteration from the field's velocities.
+double largest_rate(Field& f) {
+  const int n = f.P().fluid;
+  sph::Particles probe = f.P();
+  Eigen::ArrayXd ax, ay;
+  double lambda_max = 0;
+  for (int i = 0; i < 30; ++i) {
+    f.viscous_acceleration(probe, ax, ay);
+    const double norm = std::sqrt(probe.u.head(n).square().sum() + probe.v.head(n).square().sum());
+    lambda_max = std::sqrt(ax.head(n).square().sum() + ay.head(n).square().sum()) / norm;
+    probe.u.head(n) = ax.head(n) / (lambda_max * norm);
+    probe.v.head(n) = ay.head(n) / (lambda_max * norm);
+  }
+  return lambda_max;
 }
 
 // Fluid-fluid pairs carry equal and opposite terms in (66): the momentum
@@ -138,16 +161,8 @@ TEST(ImplicitViscosity, ReturnsVelocitiesThatSolveTheBackwardEulerStep) {
   Field f = periodic_field(0.2);
   add_noise(f.P(), 0.5);
   const int n = f.P().fluid;
-  sph::Particles probe = f.P();
   Eigen::ArrayXd ax, ay;
-  double lambda_max = 0;
-  for (int i = 0; i < 30; ++i) {
-    f.viscous_acceleration(probe, ax, ay);
-    const double norm = std::sqrt(probe.u.head(n).square().sum() + probe.v.head(n).square().sum());
-    lambda_max = std::sqrt(ax.head(n).square().sum() + ay.head(n).square().sum()) / norm;
-    probe.u.head(n) = ax.head(n) / (lambda_max * norm);
-    probe.v.head(n) = ay.head(n) / (lambda_max * norm);
-  }
+  const double lambda_max = largest_rate(f);
   const double dt = 50 * f.explicit_limit();
   for (const double tolerance : {1e-4, 1e-10}) {
     sph::Particles Q = f.P();
@@ -169,8 +184,86 @@ TEST(ImplicitViscosity, ReturnsVelocitiesThatSolveTheBackwardEulerStep) {
   }
 }
 
-// Adami walls unless overridden: the implicit step refuses the channels'
-// shipped quadratic wall (sph/config.cpp).
+// The quadratic wall's fit as weights (85) gives its update()'s velocity to
+// round-off, on a random field; the weights of a boundary row sum to -1.34
+// (first row) down to -15.0 (third row) on the channel's lattice (h = 1.5
+// dx; Adami's mirror (24): -1), which is why the fit, lagged a step of the
+// implicit dt, did not settle (docs/physics.md sec. 24).
+TEST(ImplicitViscosity, QuadraticWallsWeightsGiveItsFit) {
+  Field f = field(load("poiseuille", {"geometry.particles_across=16"}));
+  sph::Particles& P = f.P();
+  add_noise(P, 1e-5);
+  f.viscous->evaluate(P, *f.grid);  // the walls' update(): P.wall_u, P.wall_v
+  const sph::QuinticSpline kernel(f.setup.h);
+  sph::ForceParams prm;
+  const sph::PeriodicImage image(f.setup.box);
+  const sph::WallContext<sph::QuinticSpline> ctx{kernel, prm, f.setup.box, image, f.setup.solids};
+  std::vector<double> c;
+  double lowest = 0, highest = -1e9, worst = 0;
+  for (int w = P.fluid; w < P.size(); ++w) {
+    const sph::NeighborGrid::Row row = f.grid->row(w);
+    c.assign(row.end - row.begin, 0.0);
+    double bu, bv;
+    sph::AdamiQuadraticWall::fit_weights(ctx, P, *f.grid, w, c.data(), bu, bv);
+    double su = bu, sv = bv, sum = 0;
+    for (size_t k = 0; k < c.size(); ++k) {
+      su += c[k] * P.u[row.begin[k]];
+      sv += c[k] * P.v[row.begin[k]];
+      sum += c[k];
+    }
+    worst = std::max({worst, std::abs(su - P.wall_u[w - P.fluid]), std::abs(sv - P.wall_v[w - P.fluid])});
+    if (!c.empty()) {
+      lowest = std::min(lowest, sum);
+      highest = std::max(highest, sum);
+    }
+  }
+  EXPECT_LT(worst, 1e-15);  // the velocities are 1e-5: 1e-10 relative
+  EXPECT_NEAR(lowest, -15.0, 0.05);
+  EXPECT_NEAR(highest, -1.344, 0.005);
+}
+
+// Between the quadratic walls the boundary velocities are the fit (85) of
+// the unknowns themselves: the solution solves the backward-Euler step (62)
+// with the explicit term (19) and the walls' update() at the new velocities
+// (the fit of v^{n+1}, not of v^n), to the tolerance, for a field far from
+// the steady profile (random on top of a shear) and dt 50 times the
+// explicit limit.
+TEST(ImplicitViscosity, SolvesTheBackwardEulerStepWithTheQuadraticWallsFitOfTheNewVelocities) {
+  Field f = field(load("poiseuille", {"geometry.particles_across=16"}));
+  ASSERT_EQ(f.config.sph.wall, sph::WallKind::AdamiQuadratic);
+  sph::Particles& P0 = f.P();
+  const int n = P0.fluid;
+  for (int a = 0; a < n; ++a) P0.u[a] = 1e-5 * P0.y[a] / f.config.geometry.width;
+  add_noise(P0, 2e-6);
+  const double dt = 50 * f.explicit_limit(), lambda_max = largest_rate(f);
+  auto residual_of = [&](sph::Particles& Q) {  // |m (v - dt VI(v) - v*)| / |m v*|
+    Eigen::ArrayXd ax, ay;
+    f.viscous_acceleration(Q, ax, ay);
+    const Eigen::ArrayXd m = Q.m.head(n);
+    const Eigen::ArrayXd ru = m * (Q.u.head(n) - dt * ax.head(n) - P0.u.head(n));
+    const Eigen::ArrayXd rv = m * (Q.v.head(n) - dt * ay.head(n) - P0.v.head(n));
+    const double b = std::sqrt((m * P0.u.head(n)).square().sum() + (m * P0.v.head(n)).square().sum());
+    return std::sqrt(ru.square().sum() + rv.square().sum()) / b;
+  };
+  for (const double tolerance : {1e-4, 1e-10}) {
+    sph::Particles Q = P0;
+    f.inviscid->evaluate(Q, *f.grid);
+    f.inviscid->lag_walls(Q, *f.grid);
+    const sph::ViscousSolve s = f.inviscid->viscous_step(Q, *f.grid, dt, 1.0, tolerance, 500);
+    ASSERT_TRUE(s.converged) << tolerance;
+    EXPECT_LE(s.residual, tolerance);
+    EXPECT_GT(s.iterations, 1);
+    // (66) returns v^{n+1} = x + (b - A x) / m: off the exact solution by up
+    // to (1 + 2 dt lambda_max) times the solver's bound, as above.
+    EXPECT_LE(residual_of(Q), tolerance * (1 + 2 * dt * lambda_max) + 1e-13) << tolerance;
+    if (tolerance == 1e-4) {
+      EXPECT_GT(residual_of(Q), 1e-12);  // not solved by accident
+    }
+  }
+}
+
+// Adami walls unless overridden: the channels' shipped wall is the
+// quadratic one (every wall is tested below).
 sph::Simulation poiseuille(std::vector<std::string> overrides) {
   overrides.insert(overrides.begin(), "sph.wall=adami");
   overrides.push_back("geometry.particles_across=20");
@@ -201,11 +294,11 @@ TEST(ImplicitViscosity, ASolveThatDoesNotConvergeStopsTheRunNamingTheKeys) {
   }
 }
 
-// Both wall treatments reach the explicit run's steady profile (1 s, 10
+// Every wall treatment reaches the explicit run's steady profile (1 s, 10
 // decay times) in 8.4 times fewer steps at 20 across (the ratio of the
 // acoustic to the viscous limit, 2 nu / (h c)).
 TEST(ImplicitViscosity, PoiseuilleReachesTheExplicitSteadyProfile) {
-  for (const char* wall : {"sph.wall=adami", "sph.wall=morris"}) {
+  for (const char* wall : {"sph.wall=adami", "sph.wall=morris", "sph.wall=adami_quadratic"}) {
     sph::Simulation ex = poiseuille({wall, "time.t_end=1.0"}),
                     im = poiseuille({wall, "time.t_end=1.0", "time.viscous=implicit"});
     while (!ex.finished()) ex.advance();

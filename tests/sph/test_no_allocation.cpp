@@ -98,6 +98,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"cylinder_lattice_re003.yaml", {"geometry.spacing=4e-3"}},
                     Case{"poiseuille.yaml", {"geometry.particles_across=12", "sph.regularisation=transport_velocity"}},
                     Case{"poiseuille.yaml", {"geometry.particles_across=12", "sph.wall=adami", "time.viscous=implicit"}},
+                    Case{"poiseuille.yaml", {"geometry.particles_across=12", "time.viscous=implicit"}},
                     Case{"couette.yaml", {"geometry.particles_across=12", "sph.wall=morris", "time.viscous=implicit",
                                           "time.viscous_theta=0.5"}}),
     [](const testing::TestParamInfo<Case>& info) { return std::to_string(info.index); });

@@ -33,6 +33,8 @@ TEST(Threads, PoiseuilleIsBitIdenticalOnOneAndTwoThreads) { expect_identical("po
 TEST(Threads, CylinderLatticeIsBitIdenticalOnOneAndTwoThreads) { expect_identical("cylinder_lattice_re003"); }
 TEST(Threads, ImplicitViscousStepIsBitIdenticalOnOneAndTwoThreads) {
   expect_identical("poiseuille", {"time.viscous=implicit", "sph.wall=adami"});
+  expect_identical("poiseuille", {"time.viscous=implicit"});  // adami_quadratic: BiCGSTAB
+  expect_identical("couette", {"time.viscous=implicit", "time.viscous_theta=0.5"});
   expect_identical("cylinder_lattice_re003", {"time.viscous=implicit"});
 }
 TEST(Threads, TransportVelocityIsBitIdenticalOnOneAndTwoThreads) {
