@@ -370,15 +370,21 @@ if [[ $do_tts == 1 ]]; then
     --set time.dt="$dt_a" --set time.t_end="$t_end_a"
   # (b) our shipped numerics (config/poiseuille.yaml: h = 1.5 dx, adaptive dt,
   #     midpoint) on the same physical problem and the same particle rows and
-  #     columns; (c) the same with the leapfrog (one evaluation a step).
+  #     columns; (c) the same with the leapfrog (one evaluation a step);
+  #     (d), (e): (b), (c) with the implicit viscous step (time.viscous:
+  #     implicit, docs/physics.md sec. 22), whose dt is the acoustic limit,
+  #     snapshots every step (about 0.2 s of simulated time here).
   h_def=$(calc "1.5 * $p_W / $p_rows")
   every_def=$(calc "max(1, round($tts_every * $p_dt / (0.125 * $h_def**2 / $p_nu)))")
-  for integ in midpoint leapfrog; do
-    name=tts-ours-default; [[ $integ == leapfrog ]] && name=tts-ours-default-leapfrog
-    record_ours "$name" "$every_def" --config "$repo/config/poiseuille.yaml" \
+  tts_ours=(tts-ours-default tts-ours-default-leapfrog tts-ours-implicit tts-ours-implicit-leapfrog)
+  for name in "${tts_ours[@]}"; do
+    integ=midpoint; [[ $name == *leapfrog ]] && integ=leapfrog
+    viscous=explicit; every=$every_def
+    [[ $name == tts-ours-implicit* ]] && { viscous=implicit; every=1; }
+    record_ours "$name" "$every" --config "$repo/config/poiseuille.yaml" \
       --set geometry.width="$p_W" --set geometry.particles_across="$p_rows" --set geometry.particles_along="$p_cols" \
       --set fluid.nu="$p_nu" --set fluid.rho0="$p_rho" --set forcing.body_force="$p_F" \
-      --set time.t_end="$tts_t_end" --set time.integrator="$integ"
+      --set time.t_end="$tts_t_end" --set time.integrator="$integ" --set time.viscous="$viscous"
   done
 
   tts_row() {  # LABEL NUMERICS PARTICLES C DT FIRSTJSON STEPS_TOTAL WALL_TOTAL CORRECTED?
@@ -390,21 +396,31 @@ if [[ $do_tts == 1 ]]; then
       [[ $9 == 1 ]] || wc="="
       local again="no"
       [[ $(json "$f" above_again_t) == None ]] || again="yes, at t = $(fmt "$(json "$f" above_again_t)" .4g) s"
-      tts_rows+=("| $1 | $2 | $3 | $(fmt "$4" .3g) | $5 | $(json "$f" step) | $(fmt "$(json "$f" t)" .4g) | **$(fmt "$(json "$f" wall)" .3g)** | $wc | $(fmt "$(json "$f" l2)" .3e) | $again | $(fmt "$(json "$f" min_l2)" .3e) / $(fmt "$(json "$f" final_l2)" .3e) | $7 in $(fmt "$8" .3g) s |")
+      # PySPH's wall time to the threshold over this run's (its raw one, dump cost included)
+      local sooner="-"
+      [[ -n $pysph_tts_wall ]] && sooner="$(fmt "$(calc "$pysph_tts_wall / max($(json "$f" wall), 1e-9)")" .3g)"
+      tts_rows+=("| $1 | $2 | $3 | $(fmt "$4" .3g) | $5 | $(json "$f" step) | $(fmt "$(json "$f" t)" .4g) | **$(fmt "$(json "$f" wall)" .3g)** | $wc | **$sooner** | $(fmt "$(json "$f" l2)" .3e) | $again | $(fmt "$(json "$f" min_l2)" .3e) / $(fmt "$(json "$f" final_l2)" .3e) | $7 in $(fmt "$8" .3g) s |")
     else
-      tts_rows+=("| $1 | $2 | $3 | $(fmt "$4" .3g) | $5 | not reached by t = $(fmt "$(json "$f" final_t)" .4g) s | | | | | | $(fmt "$(json "$f" min_l2)" .3e) / $(fmt "$(json "$f" final_l2)" .3e) | $7 in $(fmt "$8" .3g) s |")
+      tts_rows+=("| $1 | $2 | $3 | $(fmt "$4" .3g) | $5 | not reached by t = $(fmt "$(json "$f" final_t)" .4g) s | | | | | | | $(fmt "$(json "$f" min_l2)" .3e) / $(fmt "$(json "$f" final_l2)" .3e) | $7 in $(fmt "$8" .3g) s |")
     fi
   }
+  pysph_tts_wall=""  # PySPH's wall s to the threshold, if it got there
+  [[ $(json "$d.first.json" reached) == True ]] && pysph_tts_wall=$(json "$d.first.json" wall)
   tts_row "PySPH $pysph_version poiseuille" "TVF, $p_kernel, h = $p_hdx dx, PEC (1 force evaluation/step)" \
     "$(json "$pp" total)" "$p_c0" "$p_dt" "$d.first.json" "$(json "$d.json" steps)" "$(json "$d.json" run_s)" 1
   s="$work/tts-ours.json"
   tts_row "(a) ours, PySPH's numerics" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), fixed dt, $(json "$s" wall) walls" \
     "$(json "$s" particles)" "$(json "$s" sound_speed)" "$dt_a" \
     "$work/tts-ours.first.json" "$(json "$s" steps)" "$(json "$s" wall_s)" 0
-  for name in tts-ours-default tts-ours-default-leapfrog; do
+  for name in "${tts_ours[@]}"; do
     s="$work/$name.json"
-    label="(b) ours, shipped numerics"; [[ $name == *leapfrog ]] && label="(c) ours, shipped numerics + leapfrog"
-    tts_row "$label" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), adaptive dt, $(json "$s" wall) walls" \
+    case $name in
+      tts-ours-default) label="(b) ours, shipped numerics"; visc="explicit viscosity" ;;
+      tts-ours-default-leapfrog) label="(c) ours, shipped numerics + leapfrog"; visc="explicit viscosity" ;;
+      tts-ours-implicit) label="(d) ours, shipped numerics + implicit viscosity"; visc="implicit viscosity" ;;
+      tts-ours-implicit-leapfrog) label="(e) ours, shipped numerics + implicit viscosity + leapfrog"; visc="implicit viscosity" ;;
+    esac
+    tts_row "$label" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), $visc, adaptive dt, $(json "$s" wall) walls" \
       "$(json "$s" particles)" "$(json "$s" sound_speed)" "mean $(calc "$(json "$s" t) / $(json "$s" steps)")" \
       "$work/$name.first.json" "$(json "$s" steps)" "$(json "$s" wall_s)" 0
   done
@@ -474,13 +490,16 @@ if [[ $do_tts == 1 ]]; then
   echo "wall s = wall clock from the start of stepping to the first sample with L2 < $threshold: PySPH, mtime of"
   echo "that dump minus the step-0 dump's (dumps every $tts_every steps, .hdf5); ours, the publish utime"
   echo "of that SPH_STATE snapshot minus the step-0 snapshot's (recorded with lcm-logger; snapshots every"
-  echo "$tts_every steps for (a), $every_def for (b) and (c), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time)."
+  echo "$tts_every steps for (a), $every_def for (b) and (c), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time;"
+  echo "every step for (d) and (e), whose dt is the acoustic limit 0.25 h / c)."
   echo "\"dump cost removed\" subtracts PySPH's mean Solver.dump_output time per dump written so far"
   echo "(ours keeps its publishing in its wall time: a few % of a step at this size and interval, see sph_bench). One thread each (OMP_NUM_THREADS=1, PySPH serial)."
   echo "c: PySPH's example sets c0 = 10 Vmax; ours is Morris's rule (sph.sound_speed absent)."
   echo
-  echo "| run | numerics | particles | c | dt | steps to L2 < $threshold | t s | wall s | wall s, dump cost removed | L2 there | back above $threshold later? | L2 min / at t_end | whole run: steps in wall s |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "sooner = PySPH's wall s over the run's wall s (both to the first sample below $threshold; PySPH's with its dump cost)."
+  echo
+  echo "| run | numerics | particles | c | dt | steps to L2 < $threshold | t s | wall s | wall s, dump cost removed | sooner than PySPH | L2 there | back above $threshold later? | L2 min / at t_end | whole run: steps in wall s |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${tts_rows[@]}"
   echo
 fi

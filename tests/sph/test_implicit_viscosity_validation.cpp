@@ -18,18 +18,19 @@ bench::SteadyRun run(const std::string& name, std::vector<std::string> overrides
 }
 
 // Linf against the exact steady profile within 1 %: >= 10 times fewer steps,
-// and the steady Linf no more than 0.05 percentage points above explicit's.
-// Adami walls: the implicit step refuses the channels' shipped quadratic
-// wall (sph/config.cpp, docs/physics.md sec. 24).
-TEST(ImplicitViscosityValidation, Poiseuille100AcrossSteadyInTenTimesFewerSteps) {
-  const auto ex = run("poiseuille", {"geometry.particles_across=100", "sph.wall=adami"}, 20, 0.01);
-  const auto im =
-      run("poiseuille", {"geometry.particles_across=100", "sph.wall=adami", "time.viscous=implicit"}, 5, 0.01);
-  ASSERT_GE(ex.steady_step, 0);
-  ASSERT_GE(im.steady_step, 0);
-  EXPECT_GE(ex.steady_step, 10 * im.steady_step);
-  EXPECT_LE(im.final_value, ex.final_value + 5e-4);
-  EXPECT_LE(im.cg.max_residual, 1e-8);
+// and the steady Linf no more than 0.05 percentage points above explicit's,
+// with the shipped channel config (sph.wall: adami_quadratic, whose fit the
+// implicit step takes inside its operator: docs/physics.md eqs. (85)-(88)).
+TEST(ImplicitViscosityValidation, Poiseuille50And100AcrossSteadyInTenTimesFewerSteps) {
+  for (const char* across : {"geometry.particles_across=50", "geometry.particles_across=100"}) {
+    const auto ex = run("poiseuille", {across}, 20, 0.01);
+    const auto im = run("poiseuille", {across, "time.viscous=implicit"}, 5, 0.01);
+    ASSERT_GE(ex.steady_step, 0) << across;
+    ASSERT_GE(im.steady_step, 0) << across;
+    EXPECT_GE(ex.steady_step, 10 * im.steady_step) << across;
+    EXPECT_LE(im.final_value, ex.final_value + 5e-4) << across;
+    EXPECT_LE(im.cg.max_residual, 1e-8) << across;
+  }
 }
 
 }  // namespace
