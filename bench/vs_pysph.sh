@@ -3,7 +3,8 @@
 # running PySPH's own shipped examples unmodified (poiseuille,
 # lattice_cylinders) next to solver_node on the same particle count, kernel,
 # h/dx and number of steps (throughput), and on the same physical Poiseuille
-# problem (time to a 1 % L2 error against the steady profile).
+# problem (time to a 1 % L2 error against the steady profile, ours with the
+# explicit and with the implicit viscous step, and each over PySPH's).
 #
 # Usage: bench/vs_pysph.sh [options]
 #   --bin-dir DIR           our binaries (solver_node); default $SPHLCM_BIN_DIR,

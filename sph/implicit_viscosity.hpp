@@ -64,8 +64,8 @@
 // continues the first rows' velocities to boundary rows up to 3.5 dx deep,
 // so a boundary row's weights sum to -1.34 down to -15.0 on the channels'
 // lattice (Adami's mirror: exactly -1), and with dt >> h^2 / nu the lagged
-// step is a block-Jacobi sweep whose fluid -> wall -> fluid gain exceeds
-// one. So the fit enters the operator:
+// step is a block-Jacobi sweep whose fluid -> wall -> fluid gain can then
+// exceed one (the 93 %). So the fit enters the operator:
 //   (A x)_a = (64)_a + theta dt sum_B k_aB sum_f c_Bf x_f                    (86)
 // with g = 1 and w_aB = theta base_B + (1 - theta) v_B(v^n) on the right
 // (87). (86) is not symmetric (c_Bf != c_Ba k_fB / k_aB), so conjugate
@@ -144,6 +144,7 @@ class ImplicitViscosity {
       finish(P, grid, dt);
       return out;
     }
+    // Conjugate gradients (the symmetric walls).
     const int blocks = block_count(nf);
     // r = b - A x0 with x0 = v*, p = z = r / diag.
 #pragma omp parallel for schedule(static)
