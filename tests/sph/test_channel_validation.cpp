@@ -30,9 +30,9 @@ TEST(Validation, Couette50AcrossEarly) {
 
 // At t = 0.05 s the transient's error is the discretisation's, and halving
 // the spacing divides it by about four (measured order 1.93 from 25 to 50
-// across). At steady state the shipped asymmetric form leaves a floor of
-// about 0.03 % that does not fall (docs/validation.md), so the order is
-// measured early.
+// across, 1.97 from 50 to 100). At steady state the order is 2.05 from 25 to
+// 50 and the error then meets a floor of about 3e-7 of the peak
+// (docs/validation.md), so the order is asserted early.
 TEST(Validation, PoiseuilleConvergesAtSecondOrder) {
   const double e25 = run_channel("poiseuille", {"geometry.particles_across=25", "time.t_end=0.05"}).linf_rel;
   const double e50 = run_channel("poiseuille", {"geometry.particles_across=50", "time.t_end=0.05"}).linf_rel;
