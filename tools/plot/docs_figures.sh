@@ -46,6 +46,14 @@ if [ -f $lr/old/run.lcmlog ] && [ -f $lr/c3_absolute/run.lcmlog ] && [ -f $lr/ne
 else
   echo "skipped $lr: not run"
 fi
+# The 1e-3 m run of the same section.
+if [ -f $lr/fine/run.lcmlog ]; then
+  "$bin/lattice_long_run" $lr/plots_fine fine=$lr/fine > /dev/null
+  cp $lr/plots_fine/lattice_long_run_flux.png "$fig/lattice_long_run_fine_flux.png"
+  cp $lr/plots_fine/lattice_long_run_field_fine.png "$fig/"
+else
+  echo "skipped $lr/fine: not run"
+fi
 
 # case_figures NAME FIGURE...: sph_plot runs/cases/NAME, copy FIGURE.png as NAME_FIGURE.png.
 case_figures() {
