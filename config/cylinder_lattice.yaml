@@ -6,10 +6,11 @@
 # a steady flux run long: U_s = 4.66e-5 m/s at 13 500 s, 5.8 % below
 # Sangani & Acrivos's Stokes value 4.95e-5, wandering by 2.3 % over the last
 # third with 3.1 % density variation (F L / c^2 = 4.5 %). The Re = 0.03
-# recipe (config/cylinder_lattice_re003.yaml) holds it: c three times
-# Morris's (F L / c^2 = 0.5 %), the relative EOS and the transport velocity
-# give U_s = 4.92e-5 (0.55 % below the Stokes value at Re = 0.98), 0.18 %
-# spread and 0.48 % density variation (docs/validation.md). The old numerics:
+# recipe (config/cylinder_lattice_re003.yaml) holds it: c = 2.5e-3 (F L / c^2
+# = 0.24 %; at 3x Morris's, 1.73e-3, the density peaked at 1.2 % over the last
+# third), the relative EOS and the transport velocity give U_s = 4.92e-5
+# (0.57 % below the Stokes value at Re = 0.98), 0.14 % spread and at most
+# 0.71 % density variation over the last third (docs/validation.md). The old numerics:
 #   --set sph.sound_speed=5.77e-4 --set sph.eos=absolute --set sph.regularisation=none --set time.t_end=4500
 case: cylinder_lattice
 fluid:
@@ -24,16 +25,16 @@ forcing:
   body_force: 1.5e-7  # F, m/s^2
 sph:
   pressure_gradient: asymmetric
-  sound_speed: 1.73e-3  # m/s, 3x Morris's 5.77e-4
+  sound_speed: 2.5e-3   # m/s, 4.3x Morris's 5.77e-4
   eos: relative         # p = c^2 (rho - rho0)
-  regularisation: transport_velocity  # p_b = rho0 c^2 = 3.0e-3 Pa
+  regularisation: transport_velocity  # p_b = rho0 c^2 = 6.25e-3 Pa
   h_over_dx: 1.5
   kernel: quintic
   density: summation
   wall: adami
 time:
-  # s; dt = 0.25 h/c = 0.434 s (the acoustic limit, below the viscous 1.125 s),
-  # 31 141 steps: 34 viscous times a^2/nu = 400 s, so the last third is 11 of them
+  # s; dt = 0.25 h/c = 0.3 s (the acoustic limit, below the viscous 1.125 s),
+  # 45 001 steps: 34 viscous times a^2/nu = 400 s, so the last third is 11 of them
   t_end: 13500.0
 output:
   state_every: 300

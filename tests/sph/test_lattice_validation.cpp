@@ -51,7 +51,7 @@ TEST(LatticeValidation, Re003HoldsSanganiAcrivosFluxOverALongRun) {
 
 // The Re = 1 case (Re = U_s a / nu = 0.98) to t_end = 13 500 s, 34 viscous
 // times a^2 / nu (about 5 min of one core). Sangani & Acrivos's value is the
-// Stokes limit; at this Re the flux is measured 0.55 % below it
+// Stokes limit; at this Re the flux is measured 0.57 % below it
 // (docs/validation.md, "Cylinder lattice (Re = 1)").
 TEST(LatticeValidation, Re1HoldsItsFluxOverALongRun) {
   expect_long_run_holds("cylinder_lattice", 13500.0, 4.951e-5);
