@@ -131,12 +131,13 @@ void shuffle_fluid(sph::Simulation& sim) {
   std::vector<int> perm(P.fluid);
   std::iota(perm.begin(), perm.end(), 0);
   std::shuffle(perm.begin(), perm.end(), std::mt19937(12345));
-  std::array<Eigen::ArrayXd, 6> s{P.x, P.y, P.u, P.v, P.rho, P.m};
-  const std::array<const Eigen::ArrayXd*, 6> from{&P.x, &P.y, &P.u, &P.v, &P.rho, &P.m};
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < P.fluid; ++i) s[k][i] = (*from[k])[perm[i]];
-  sim.restore(sim.step(), sim.time(), sim.last_dt(), sim.max_acceleration(), s[0], s[1], s[2], s[3],
-              s[4], s[5]);
+  sph::RestartState s = sim.restart_state();
+  for (Eigen::ArrayXd* a : {&s.x, &s.y, &s.u, &s.v, &s.rho, &s.m, &s.visc_ax, &s.visc_ay}) {
+    if (a->size() == 0) continue;
+    const Eigen::ArrayXd from = *a;
+    for (int i = 0; i < P.fluid; ++i) (*a)[i] = from[perm[i]];
+  }
+  sim.restore(s);
 }
 
 Row measure(const std::string& name, double n, int threads, double budget_s, bool shuffle,

@@ -16,7 +16,7 @@ namespace solver {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '1'};
-constexpr uint32_t kVersion = 2, kByteOrder = 0x01020304;
+constexpr uint32_t kVersion = 3, kOldestRead = 2, kByteOrder = 0x01020304;
 
 uint64_t fnv1a(const char* p, size_t n) {
   uint64_t h = 1469598103934665603ULL;
@@ -69,25 +69,36 @@ void prepare_checkpoint_dir(const std::string& dir) {
 }
 
 void write_checkpoint(const std::string& dir, const Checkpoint& c) {
-  const int32_t n = static_cast<int32_t>(c.x.size());
+  const sph::RestartState& st = c.state;
+  const int32_t n = static_cast<int32_t>(st.x.size());
+  const int32_t k = st.visc_ax.size() == n && st.visc_ay.size() == n ? n : 0;
   std::string b;
-  b.reserve(104 + c.config_yaml.size() + 6 * sizeof(double) * static_cast<size_t>(n));
+  b.reserve(120 + c.config_yaml.size() + (6 * static_cast<size_t>(n) + 2 * static_cast<size_t>(k)) * sizeof(double));
   b.append(kMagic, sizeof kMagic);
   put(b, kVersion);
   put(b, kByteOrder);
   put(b, c.run_id);
   put(b, c.start_utime);
-  put(b, c.step);
-  put(b, c.t);
-  put(b, c.last_dt);
-  put(b, c.max_acceleration);
+  put(b, static_cast<int64_t>(st.step));
+  put(b, st.t);
+  put(b, st.last_dt);
+  put(b, st.max_acceleration);
+  put(b, st.skin);
   put(b, n);
   put(b, c.fluid);
   put(b, static_cast<uint64_t>(c.config_yaml.size()));
   b += c.config_yaml;
-  for (const Eigen::ArrayXd* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) {
+  auto append = [&](const Eigen::ArrayXd& a) {
+    b.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(double));
+  };
+  for (const Eigen::ArrayXd* a : {&st.x, &st.y, &st.u, &st.v, &st.rho, &st.m}) {
     if (a->size() != n) throw CheckpointError("checkpoint arrays differ in size");
-    b.append(reinterpret_cast<const char*>(a->data()), static_cast<size_t>(n) * sizeof(double));
+    append(*a);
+  }
+  put(b, k);
+  if (k > 0) {
+    append(st.visc_ax);
+    append(st.visc_ay);
   }
   put(b, fnv1a(b.data(), b.size()));
 
@@ -113,15 +124,19 @@ Checkpoint read_checkpoint(const std::string& dir) {
   if (b.size() < sizeof kMagic + 8 + sizeof sum || fnv1a(b.data(), b.size() - sizeof sum) != sum)
     throw CheckpointError(path + ": checksum mismatch (truncated or corrupt)");
   Reader r{b, path, sizeof kMagic};
-  if (r.get<uint32_t>() != kVersion) throw CheckpointError(path + ": unsupported checkpoint version");
+  const uint32_t version = r.get<uint32_t>();
+  if (version < kOldestRead || version > kVersion)
+    throw CheckpointError(path + ": unsupported checkpoint version " + std::to_string(version));
   if (r.get<uint32_t>() != kByteOrder) throw CheckpointError(path + ": written on a machine of other byte order");
   Checkpoint c;
+  sph::RestartState& s = c.state;
   c.run_id = r.get<int64_t>();
   c.start_utime = r.get<int64_t>();
-  c.step = r.get<int64_t>();
-  c.t = r.get<double>();
-  c.last_dt = r.get<double>();
-  c.max_acceleration = r.get<double>();
+  s.step = r.get<int64_t>();
+  s.t = r.get<double>();
+  s.last_dt = r.get<double>();
+  s.max_acceleration = r.get<double>();
+  if (version >= 3) s.skin = r.get<double>();
   const int32_t n = r.get<int32_t>();
   c.fluid = r.get<int32_t>();
   if (n < 0 || c.fluid < 0 || c.fluid > n) throw CheckpointError(path + ": bad particle counts");
@@ -129,7 +144,13 @@ Checkpoint read_checkpoint(const std::string& dir) {
   r.need(len);
   c.config_yaml = b.substr(r.pos, len);
   r.pos += len;
-  for (Eigen::ArrayXd* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) r.array(*a, n);
+  for (Eigen::ArrayXd* a : {&s.x, &s.y, &s.u, &s.v, &s.rho, &s.m}) r.array(*a, n);
+  if (version >= 3) {
+    const int32_t k = r.get<int32_t>();
+    if (k != 0 && k != n) throw CheckpointError(path + ": bad viscous acceleration count");
+    r.array(s.visc_ax, k);
+    r.array(s.visc_ay, k);
+  }
   if (r.pos + sizeof sum != b.size()) throw CheckpointError(path + ": trailing bytes");
   return c;
 }

@@ -6,18 +6,24 @@
 // Layout (native byte order, little-endian on the x86-64/arm64 we build for;
 // a checkpoint is for resuming on the same kind of machine):
 //   char[8]  magic "SPHCKPT1"
-//   uint32   format version (2)
+//   uint32   format version (3)
 //   uint32   byte-order mark 0x01020304
 //   int64    run_id, start_utime, step
-//   double   t, last_dt, max_acceleration
+//   double   t, last_dt, max_acceleration, skin
 //   int32    particles n, fluid particles
 //   uint64   length of the config text, then the text (resolved config YAML)
 //   double   x[n], y[n], u[n], v[n], rho[n], m[n]
+//   int32    k: n with the implicit viscous step's accelerations, else 0
+//   double   visc_ax[k], visc_ay[k]
 //   uint64   FNV-1a 64 of every byte before it
-// The derived fields (pressure, accelerations, density rate, wall velocities)
-// are recomputed from these by one evaluation; max_acceleration, which sets
-// the next step's limit, is kept because the leapfrog evaluates at half steps.
+// Version 2 (no skin, k, visc_ax, visc_ay) is still read: its runs resume
+// with the config's initial skin and no lagged viscous acceleration.
+// The other derived fields (pressure, accelerations, density rate, wall
+// velocities) are recomputed from these by one evaluation (sph::RestartState
+// says why each saved one is needed).
 #pragma once
+
+#include "sph/simulation.hpp"
 
 #include <Eigen/Core>
 
@@ -30,12 +36,9 @@ namespace solver {
 struct Checkpoint {
   int64_t run_id = 0;
   int64_t start_utime = 0;
-  int64_t step = 0;
-  double t = 0, last_dt = 0;
-  double max_acceleration = 0;  // of the last evaluation [m/s^2]
   int32_t fluid = 0;
   std::string config_yaml;  // resolved config of the run
-  Eigen::ArrayXd x, y, u, v, rho, m;
+  sph::RestartState state;
 };
 
 // A missing, unreadable, truncated or corrupt checkpoint; the message names the file.

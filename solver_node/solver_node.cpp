@@ -57,7 +57,7 @@ void SolverNode::restore(const Checkpoint& c) {
   if (c.fluid != sim_.particles().fluid)
     throw std::invalid_argument("checkpoint holds " + std::to_string(c.fluid) +
                                 " fluid particles, the case builds " + std::to_string(sim_.particles().fluid));
-  sim_.restore(c.step, c.t, c.last_dt, c.max_acceleration, c.x, c.y, c.u, c.v, c.rho, c.m);
+  sim_.restore(c.state);
   run_id_ = c.run_id;
   start_utime_ = c.start_utime;
   chunk_.run_id = run_id_;
@@ -65,22 +65,12 @@ void SolverNode::restore(const Checkpoint& c) {
 }
 
 Checkpoint SolverNode::checkpoint() const {
-  const sph::Particles& P = sim_.particles();
   Checkpoint c;
   c.run_id = run_id_;
   c.start_utime = start_utime_;
-  c.step = sim_.step();
-  c.t = sim_.time();
-  c.last_dt = sim_.last_dt();
-  c.max_acceleration = sim_.max_acceleration();
-  c.fluid = P.fluid;
+  c.fluid = sim_.particles().fluid;
   c.config_yaml = config_yaml_;
-  c.x = P.x;
-  c.y = P.y;
-  c.u = P.u;
-  c.v = P.v;
-  c.rho = P.rho;
-  c.m = P.m;
+  c.state = sim_.restart_state();
   return c;
 }
 

@@ -36,6 +36,7 @@ SPH_ENUM_NAMES(RegularisationKind, {"none", RegularisationKind::None},
                {"transport_velocity", RegularisationKind::TransportVelocity})
 SPH_ENUM_NAMES(GradientCorrectionKind, {"none", GradientCorrectionKind::None},
                {"bonet_lok", GradientCorrectionKind::BonetLok})
+SPH_ENUM_NAMES(SkinKind, {"fixed", SkinKind::Fixed}, {"adaptive", SkinKind::Adaptive})
 #undef SPH_ENUM_NAMES
 }  // namespace schema
 

@@ -38,6 +38,7 @@ enum class IntegratorKind { Midpoint, Leapfrog };
 enum class ViscousKind { Explicit, Implicit };
 enum class RegularisationKind { None, Shifting, TransportVelocity };
 enum class GradientCorrectionKind { None, BonetLok };
+enum class SkinKind { Fixed, Adaptive };
 
 }  // namespace sph
 
@@ -74,6 +75,9 @@ template <> struct EnumNames<sph::RegularisationKind> {
 };
 template <> struct EnumNames<sph::GradientCorrectionKind> {
   static const std::vector<std::pair<const char*, sph::GradientCorrectionKind>>& list();
+};
+template <> struct EnumNames<sph::SkinKind> {
+  static const std::vector<std::pair<const char*, sph::SkinKind>>& list();
 };
 
 }  // namespace schema
@@ -152,6 +156,11 @@ struct SphConfig {
   // none, or bonet_lok: the pressure term's kernel gradient made first-order
   // consistent (sph/gradient_correction.hpp)
   GradientCorrectionKind gradient_correction = GradientCorrectionKind::None;
+  // The neighbour lists' Verlet skin (sph/neighbor_grid.hpp): fixed at
+  // skin_fraction of the support, or adaptive, chosen at each rebuild from
+  // the displacement per step (starting at skin_fraction)
+  SkinKind skin = SkinKind::Fixed;
+  double skin_fraction = 0.1;  // [supports]
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);
     v.field("sound_speed", sound_speed, positive());
@@ -170,6 +179,8 @@ struct SphConfig {
     v.field("shifting_coefficient", shifting_coefficient, between(0.0, 100.0));
     v.field("transport_pressure", transport_pressure, non_negative());
     v.choice("gradient_correction", gradient_correction);
+    v.choice("skin", skin);
+    v.field("skin_fraction", skin_fraction, between(0.0, 1.0));
   }
 };
 

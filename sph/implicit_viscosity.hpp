@@ -146,7 +146,7 @@ class ImplicitViscosity {
     }
     // Conjugate gradients (the symmetric walls).
     const int blocks = block_count(nf);
-    // r = b - A x0 with x0 = v*, p = z = r / diag.
+    // r = b - A x0 with x0 of assemble(), p = z = r / diag.
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < blocks; ++k) {
       double rz = 0, rr = 0, bb = 0;
@@ -234,7 +234,8 @@ class ImplicitViscosity {
 
   // theta dt k_ab of every fluid-fluid entry (63), the wall parts, the
   // diagonal of (64), b of (65) with the explicit share (1 - theta) of the
-  // theta scheme at v^n, and the initial guess x = v*.
+  // theta scheme at v^n, and the first guess x = v* + dt a_visc, a_visc the
+  // last step's viscous acceleration (P.visc_ax; zero at the first step).
   void assemble(const WallContext<Kernel>& ctx, const Particles& P, const NeighborGrid& grid,
                 const double* inv_rho, double dt, double theta) {
     const double *un = un_.data(), *vn = vn_.data();
@@ -297,8 +298,8 @@ class ImplicitViscosity {
       jacobi_[a] = 1.0 / diag_[a];
       bu_[a] = m[a] * P.u[a] + eu - wall_u_[a];
       bv_[a] = m[a] * P.v[a] + ev - wall_v_[a];
-      xu_[a] = P.u[a];
-      xv_[a] = P.v[a];
+      xu_[a] = P.u[a] + dt * P.visc_ax[a];  // first guess: the last step's viscous increment at this dt
+      xv_[a] = P.v[a] + dt * P.visc_ay[a];
     }
   }
 
@@ -349,8 +350,10 @@ class ImplicitViscosity {
       const double du = inv_m * (fu + explicit_u_[a] + wall_u), dv = inv_m * (fv + explicit_v_[a] + wall_v);
       P.u[a] += du;
       P.v[a] += dv;
-      P.ax[a] += inv_dt * du;  // the step's viscous acceleration, for the next predictor
-      P.ay[a] += inv_dt * dv;
+      P.visc_ax[a] = inv_dt * du;  // the step's viscous acceleration: the next first guess
+      P.visc_ay[a] = inv_dt * dv;
+      P.ax[a] += P.visc_ax[a];  // and the next predictor's
+      P.ay[a] += P.visc_ay[a];
       P.wall_ax[a] += inv_m * inv_dt * wall_u;
       P.wall_ay[a] += inv_m * inv_dt * wall_v;
     }
@@ -419,7 +422,7 @@ class ImplicitViscosity {
   }
 
   // (kFit) Jacobi-preconditioned BiCGSTAB (van der Vorst 1992, eq. (88)) on
-  // (86) from x = v*, to the bound (65); u and v stacked. Arrays: r (ru_),
+  // (86) from the first guess of assemble(), to the bound (65); u and v stacked. Arrays: r (ru_),
   // the shadow residual r0 (hu_), p (pu_), v = A K^-1 p (qu_), s (su_),
   // t = A K^-1 s (tu_), K^-1 p and K^-1 s (zu_).
   ViscousSolve bicgstab(const NeighborGrid& grid, int nf, int n, double tolerance, int max_iterations) {

@@ -159,6 +159,12 @@ size_t NeighborGrid::bytes() const {
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
 }
 
+void NeighborGrid::set_skin(double skin) {
+  skin_ = std::clamp(skin, 0.0, max_skin_);
+  support2_ = (support_ + skin_) * (support_ + skin_);
+  size_cells();
+}
+
 double NeighborGrid::adapted_skin(double d) const {
   if (!(d > 0)) return skin_;  // nothing moved: keep the skin
   // The positive root of 2 s^2 + q s - q = 0, in supports (see Skin).
@@ -203,9 +209,7 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
     // calls first, so the displacement per call is a fair estimate.
     const double best = adapted_skin(std::sqrt(moved2) / calls_since_build_);
     if (!stale && (calls_since_build_ < 10 || best >= 0.5 * skin_)) return;
-    skin_ = best;
-    support2_ = (support_ + skin_) * (support_ + skin_);
-    size_cells();
+    set_skin(best);
   } else if (!stale) {
     return;
   }

@@ -83,7 +83,8 @@ class NeighborGrid {
   // minimum is at 2 s^2 + q s - q = 0, q = 2 rebuild_cost d / support. A
   // function of the positions only, so the same on any thread count; a run
   // resumed from a checkpoint starts from `fraction` again, so it is not
-  // bit-identical to the uninterrupted one in adaptive mode.
+  // bit-identical to the uninterrupted one in adaptive mode unless it sets the
+  // saved skin (set_skin()) before its first build.
   struct Skin {
     double fraction = 0.1;      // the fixed skin, the adaptive one's start [supports]
     bool adaptive = false;
@@ -105,6 +106,9 @@ class NeighborGrid {
   // adaptive, when a much thinner skin would pay).
   void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   long builds() const { return builds_; }
+  // Sets the skin of the next build [m] (at most the largest the box allows):
+  // a resumed run takes the skin its checkpoint saved.
+  void set_skin(double skin);
 
   // Entries readable past the end of any row: the list carries this many
   // valid particle indices after its last row, so loops that walk rows in

@@ -26,6 +26,10 @@ struct Particles {
   Eigen::ArrayXd grad_cx, grad_cy;  // sum_b (m_b/rho_b) grad_a W_ab (fluid): concentration gradient [1/m]
   Eigen::ArrayXd wall_ax, wall_ay;  // part of (ax, ay) from boundary neighbours (fluid) [m/s^2]
   Eigen::ArrayXd tu, tv;    // transport velocity minus velocity, v~ - v (zero unless transport_velocity) [m/s]
+  // The last implicit viscous step's acceleration (v^{n+1} - v*) / dt (fluid;
+  // zero unless time.viscous: implicit): the next solve's first guess and the
+  // midpoint predictor's viscous part (sph/implicit_viscosity.hpp) [m/s^2].
+  Eigen::ArrayXd visc_ax, visc_ay;
   // Boundary particles only (indexed from 0 = first boundary particle).
   Eigen::ArrayXi solid;     // which solid the particle belongs to
   Eigen::ArrayXd wall_u, wall_v;  // velocity the fluid sees in the viscous term [m/s]
@@ -37,9 +41,9 @@ struct Particles {
   ParticleKind kind(int i) const { return i < fluid ? ParticleKind::Fluid : ParticleKind::Boundary; }
 
   // The arrays holding one value per particle (not the boundary-only ones).
-  std::array<Eigen::ArrayXd*, 17> per_particle() {
+  std::array<Eigen::ArrayXd*, 19> per_particle() {
     return {&x, &y, &u, &v, &rho, &m, &p, &ax, &ay, &drho, &residual, &grad_cx, &grad_cy, &wall_ax, &wall_ay,
-            &tu, &tv};
+            &tu, &tv, &visc_ax, &visc_ay};
   }
 
   // Sizes every array for `fluid_count` fluid and `boundary_count` boundary

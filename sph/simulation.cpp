@@ -45,7 +45,10 @@ Simulation::Simulation(const Config& config)
     config_.sph.transport_pressure = config_.resolved_transport_pressure();  // and the p_b
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
                                  setup_.solids);
-  grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support());
+  NeighborGrid::Skin skin;
+  skin.fraction = config_.sph.skin_fraction;
+  skin.adaptive = config_.sph.skin == SkinKind::Adaptive;
+  grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support(), skin);
   if (config_.sph.reorder_every > 0) reorder_by_cell();
   evaluate(setup_.particles);
   if (config_.time.dt) {
@@ -138,31 +141,62 @@ bool Simulation::at_checkpoint_step() const {
   return k > 0 && step_ > 0 && step_ % k == 0;
 }
 
-void Simulation::restore(long step, double t, double last_dt, double max_acceleration,
-                         const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const Eigen::ArrayXd& u,
-                         const Eigen::ArrayXd& v, const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m) {
+void Simulation::restore(const RestartState& s) {
   Particles& P = setup_.particles;
   const Eigen::Index n = P.size();
-  for (const Eigen::ArrayXd* a : {&x, &y, &u, &v, &rho, &m})
+  for (const Eigen::ArrayXd* a : {&s.x, &s.y, &s.u, &s.v, &s.rho, &s.m})
     if (a->size() != n)
       throw std::invalid_argument("checkpoint holds " + std::to_string(a->size()) +
                                   " particles, the case builds " + std::to_string(n));
-  if (step < 0 || !(t >= 0) || t > config_.time.t_end)
-    throw std::invalid_argument("checkpoint step/time out of range (step " + std::to_string(step) +
-                                ", t " + std::to_string(t) + " s)");
-  P.x = x;
-  P.y = y;
-  P.u = u;
-  P.v = v;
-  P.rho = rho;
-  P.m = m;
-  step_ = step;
-  t_ = t;
-  last_dt_ = last_dt;
+  for (const Eigen::ArrayXd* a : {&s.visc_ax, &s.visc_ay})
+    if (a->size() != 0 && a->size() != n)
+      throw std::invalid_argument("checkpoint holds " + std::to_string(a->size()) +
+                                  " viscous accelerations, the case builds " + std::to_string(n) + " particles");
+  if (s.step < 0 || !(s.t >= 0) || s.t > config_.time.t_end)
+    throw std::invalid_argument("checkpoint step/time out of range (step " + std::to_string(s.step) +
+                                ", t " + std::to_string(s.t) + " s)");
+  if (!(s.skin >= 0)) throw std::invalid_argument("checkpoint skin " + std::to_string(s.skin) + " m is negative");
+  P.x = s.x;
+  P.y = s.y;
+  P.u = s.u;
+  P.v = s.v;
+  P.rho = s.rho;
+  P.m = s.m;
+  step_ = s.step;
+  t_ = s.t;
+  last_dt_ = s.last_dt;
+  if (s.skin > 0) grid_->set_skin(s.skin);
   grid_->build(P.x, P.y, P.fluid);
-  forces_->set_transport_step(last_dt);  // as the evaluation that ended the saved step
+  forces_->set_transport_step(s.last_dt);  // as the evaluation that ended the saved step
   evaluate(P);
-  max_accel_ = max_acceleration;  // the leapfrog's last evaluation was at its half step
+  max_accel_ = s.max_acceleration;  // the leapfrog's last evaluation was at its half step
+  if (s.visc_ax.size() == n) {  // the lagged viscous acceleration, as the saved step left it in P.ax
+    P.visc_ax = s.visc_ax;
+    P.visc_ay = s.visc_ay;
+    P.ax += P.visc_ax;
+    P.ay += P.visc_ay;
+  }
+}
+
+RestartState Simulation::restart_state() const {
+  const Particles& P = setup_.particles;
+  RestartState s;
+  s.step = step_;
+  s.t = t_;
+  s.last_dt = last_dt_;
+  s.max_acceleration = max_accel_;
+  s.skin = grid_->skin();
+  s.x = P.x;
+  s.y = P.y;
+  s.u = P.u;
+  s.v = P.v;
+  s.rho = P.rho;
+  s.m = P.m;
+  if (config_.time.viscous == ViscousKind::Implicit) {
+    s.visc_ax = P.visc_ax;
+    s.visc_ay = P.visc_ay;
+  }
+  return s;
 }
 
 Diagnostics Simulation::diagnostics() const {

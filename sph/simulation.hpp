@@ -33,6 +33,21 @@ struct ViscousStats {
   double mean_iterations() const { return solves > 0 ? double(iterations) / double(solves) : 0.0; }
 };
 
+// What a run resumed at a step needs besides its config: the clock, the
+// primary fields of every particle in the run's order at that step
+// (sph.reorder_every permutes the fluid particles), the largest acceleration
+// of the last evaluation (it sets the next step; the leapfrog evaluates at
+// half steps), the neighbour lists' skin (adaptive with sph.skin: adaptive)
+// and the implicit viscous step's acceleration, which is lagged a step
+// (sph/implicit_viscosity.hpp).
+struct RestartState {
+  long step = 0;
+  double t = 0, last_dt = 0, max_acceleration = 0;
+  double skin = 0;  // [m]; 0: the config's initial skin
+  Eigen::ArrayXd x, y, u, v, rho, m;
+  Eigen::ArrayXd visc_ax, visc_ay;  // empty: zero
+};
+
 class Simulation {
  public:
   explicit Simulation(const Config& config);
@@ -58,17 +73,14 @@ class Simulation {
   // Kernel support radius [m].
   double support() const { return forces_->support(); }
 
-  // Restart from saved primary state (a checkpoint): positions, velocities,
-  // densities and masses of every particle, in the run's order at that step
-  // (sph.reorder_every permutes the fluid particles), and the largest
-  // acceleration of the last evaluation (it sets the next step). Rebuilds
-  // the neighbour lists, as the step that wrote the checkpoint did (see
-  // advance()), and evaluates once to refresh the derived fields, so the run
-  // continues bit for bit. Throws std::invalid_argument if the sizes do not
-  // match the case.
-  void restore(long step, double t, double last_dt, double max_acceleration, const Eigen::ArrayXd& x,
-               const Eigen::ArrayXd& y, const Eigen::ArrayXd& u, const Eigen::ArrayXd& v,
-               const Eigen::ArrayXd& rho, const Eigen::ArrayXd& m);
+  // Restart from a saved state (a checkpoint, restart_state()): rebuilds the
+  // neighbour lists with the saved skin, as the step that saved it did (see
+  // advance()), evaluates once to refresh the derived fields and restores the
+  // implicit viscous step's acceleration, so the run continues bit for bit.
+  // Throws std::invalid_argument if the sizes do not match the case.
+  void restore(const RestartState& s);
+  // The state at this step that restore() needs.
+  RestartState restart_state() const;
   // True when the step just taken is a checkpoint step (output.checkpoint_every).
   bool at_checkpoint_step() const;
 

@@ -106,15 +106,15 @@ TEST_P(Resume, ResumedRunIsBitIdenticalToTheUninterruptedOne) {
     EXPECT_TRUE(code == node::kExitInterrupted || code == node::kExitOk);
   }
   const solver::Checkpoint ck = solver::read_checkpoint(dir_b);
-  EXPECT_EQ(ck.step % k, 0);
-  EXPECT_GT(ck.step, 0);
+  EXPECT_EQ(ck.state.step % k, 0);
+  EXPECT_GT(ck.state.step, 0);
 
   // Resume from it with the checkpoint's own config, as --resume does.
   const sph::Config resumed_config = sph::Config::from_text(ck.config_yaml, "checkpoint");
   solver::SolverNode resumed(resumed_config, options(dir_b));
   resumed.restore(ck);
   EXPECT_EQ(resumed.run_id(), ck.run_id);
-  EXPECT_EQ(resumed.simulation().step(), ck.step);
+  EXPECT_EQ(resumed.simulation().step(), ck.state.step);
   ASSERT_EQ(resumed.run(), node::kExitOk);
   EXPECT_EQ(resumed.simulation().step(), steps);
   EXPECT_EQ(resumed.simulation().time(), full.simulation().time());
@@ -148,6 +148,15 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"couette_leapfrog_continuity", "couette.yaml",
              {"geometry.particles_across=10", "forcing.wall_velocity=1e-2", "time.t_end=0.015",
               "output.checkpoint_every=9", "sph.density=continuity", "time.integrator=leapfrog"}},
+        // The implicit viscous step lags its viscous acceleration a step (the
+        // midpoint predictor's, and the next solve's first guess): saved.
+        Case{"poiseuille_implicit", "poiseuille.yaml",
+             {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.03",
+              "output.checkpoint_every=300", "time.viscous=implicit"}},
+        // The adaptive skin depends on the run's history: saved.
+        Case{"poiseuille_adaptive_skin", "poiseuille.yaml",
+             {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.012",
+              "output.checkpoint_every=100", "sph.skin=adaptive"}},
         // The transport velocity's offset is derived from the state and the
         // step's dt (sph/transport_velocity.hpp): the checkpoint needs no more.
         Case{"taylor_green_transport_velocity", "taylor_green.yaml",
@@ -158,13 +167,16 @@ INSTANTIATE_TEST_SUITE_P(
 solver::Checkpoint small_checkpoint(double x0) {
   solver::Checkpoint c;
   c.run_id = 42;
-  c.step = 7;
-  c.t = 0.5;
-  c.last_dt = 1e-3;
-  c.max_acceleration = 2.5;
+  c.state.step = 7;
+  c.state.t = 0.5;
+  c.state.last_dt = 1e-3;
+  c.state.max_acceleration = 2.5;
+  c.state.skin = 3e-4;
   c.fluid = 2;
   c.config_yaml = "case: poiseuille\n";
-  for (auto* a : {&c.x, &c.y, &c.u, &c.v, &c.rho, &c.m}) a->setConstant(3, x0);
+  for (auto* a : {&c.state.x, &c.state.y, &c.state.u, &c.state.v, &c.state.rho, &c.state.m}) a->setConstant(3, x0);
+  c.state.visc_ax.setConstant(3, -x0);
+  c.state.visc_ay.setConstant(3, 2 * x0);
   return c;
 }
 
@@ -173,14 +185,18 @@ TEST(Checkpoint, RoundTripsEveryField) {
   solver::write_checkpoint(dir, small_checkpoint(1.25));
   const solver::Checkpoint c = solver::read_checkpoint(dir);
   EXPECT_EQ(c.run_id, 42);
-  EXPECT_EQ(c.step, 7);
-  EXPECT_EQ(c.t, 0.5);
-  EXPECT_EQ(c.last_dt, 1e-3);
-  EXPECT_EQ(c.max_acceleration, 2.5);
+  EXPECT_EQ(c.state.step, 7);
+  EXPECT_EQ(c.state.t, 0.5);
+  EXPECT_EQ(c.state.last_dt, 1e-3);
+  EXPECT_EQ(c.state.max_acceleration, 2.5);
+  EXPECT_EQ(c.state.skin, 3e-4);
   EXPECT_EQ(c.fluid, 2);
   EXPECT_EQ(c.config_yaml, "case: poiseuille\n");
-  EXPECT_EQ(c.m.size(), 3);
-  EXPECT_EQ(c.m[2], 1.25);
+  EXPECT_EQ(c.state.m.size(), 3);
+  EXPECT_EQ(c.state.m[2], 1.25);
+  ASSERT_EQ(c.state.visc_ax.size(), 3);
+  EXPECT_EQ(c.state.visc_ax[1], -1.25);
+  EXPECT_EQ(c.state.visc_ay[2], 2.5);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
   fs::remove_all(dir);
 }
@@ -209,7 +225,7 @@ TEST(Checkpoint, FailedWriteKeepsThePreviousCheckpoint) {
     const FileSizeLimit full(64);
     EXPECT_THROW(solver::write_checkpoint(dir, small_checkpoint(2.0)), solver::CheckpointError);
   }
-  EXPECT_EQ(solver::read_checkpoint(dir).x[0], 1.0);
+  EXPECT_EQ(solver::read_checkpoint(dir).state.x[0], 1.0);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
   fs::remove_all(dir);
 }

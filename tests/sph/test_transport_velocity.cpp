@@ -79,13 +79,11 @@ TEST(TransportVelocity, ResumedRunIsBitIdentical) {
                                               std::string("time.integrator=") + integrator});
     sph::Simulation full(c);
     while (full.step() < 20) full.advance();
-    const sph::Particles saved = full.particles();
-    const long step = full.step();
-    const double t = full.time(), last_dt = full.last_dt(), accel = full.max_acceleration();
+    const sph::RestartState saved = full.restart_state();
     while (!full.finished()) full.advance();
     ASSERT_GT(full.step(), 30);
     sph::Simulation resumed(c);
-    resumed.restore(step, t, last_dt, accel, saved.x, saved.y, saved.u, saved.v, saved.rho, saved.m);
+    resumed.restore(saved);
     while (!resumed.finished()) resumed.advance();
     const sph::Particles &a = full.particles(), &b = resumed.particles();
     for (auto field : {&sph::Particles::x, &sph::Particles::y, &sph::Particles::u, &sph::Particles::v,
