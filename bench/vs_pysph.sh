@@ -4,7 +4,8 @@
 # lattice_cylinders) next to solver_node on the same particle count, kernel,
 # h/dx and number of steps (throughput), and on the same physical Poiseuille
 # problem (time to a 1 % L2 error against the steady profile, ours with the
-# explicit and with the implicit viscous step, and each over PySPH's).
+# explicit and with the implicit viscous step, the latter also with PySPH's
+# own sound speed, and each over PySPH's).
 #
 # Usage: bench/vs_pysph.sh [options]
 #   --bin-dir DIR           our binaries (solver_node); default $SPHLCM_BIN_DIR,
@@ -227,6 +228,13 @@ ours_dt() {  # DT_PYSPH H NU C (C = 0: no sound-speed limit known)
   calc "repr(min($1, 0.125 * $2**2 / $3, 0.25 * $2 / $4 if $4 > 0 else math.inf) * (1 - 1e-9))"
 }
 
+# The throughput rows pose PySPH's scheme where we have it (its examples run
+# TVF: Adami, Hu & Adams's transport velocity with a background pressure,
+# Adami walls, summation density, no kernel correction): our transport
+# velocity with the relative EOS, Adami walls and no gradient correction, so
+# both codes do the same work a step, whatever our case files ship.
+tp_scheme=(--set sph.regularisation=transport_velocity --set sph.eos=relative --set sph.wall=adami
+           --set sph.gradient_correction=none --set sph.density=summation)
 tp_rows=()
 geo_rows=()
 if [[ $do_tp == 1 ]]; then
@@ -282,9 +290,9 @@ if [[ $do_tp == 1 ]]; then
   echo "vs_pysph.sh: throughput runs ($steps_p Poiseuille steps, $steps_l lattice steps; threads $threads_list)" >&2
   for case in poiseuille lattice_cylinders; do
     if [[ $case == poiseuille ]]; then
-      steps=$steps_p; ours_case=("${pois_args[@]}" --set geometry.particles_along="$along"); dt=$dt_p
+      steps=$steps_p; ours_case=("${pois_args[@]}" --set geometry.particles_along="$along" "${tp_scheme[@]}"); dt=$dt_p
     else
-      steps=$steps_l; ours_case=("${lat_args[@]}" --set geometry.spacing="$l_sp"); dt=$dt_l
+      steps=$steps_l; ours_case=("${lat_args[@]}" --set geometry.spacing="$l_sp" "${tp_scheme[@]}"); dt=$dt_l
     fi
     t_end=$(calc "repr(($steps - 0.5) * $dt)")  # N steps: see ours_dt
     for th in $threads_list; do
@@ -377,15 +385,22 @@ if [[ $do_tts == 1 ]]; then
   #     snapshots every step (about 0.2 s of simulated time here).
   h_def=$(calc "1.5 * $p_W / $p_rows")
   every_def=$(calc "max(1, round($tts_every * $p_dt / (0.125 * $h_def**2 / $p_nu)))")
-  tts_ours=(tts-ours-default tts-ours-default-leapfrog tts-ours-implicit tts-ours-implicit-leapfrog)
+  #     (f): (e) with PySPH's own sound speed c0 (Morris's rule gives 25 times
+  #     more here, set by the body-force term, docs/physics.md sec. 10): dt =
+  #     0.25 h / c0, half the slowest mode's decay time, which backward Euler
+  #     damps stably; run to twice PySPH's t_end, as its answer comes later
+  #     in simulated time (the transient is damped by 1 / (1 + dt / tau) a step).
+  tts_ours=(tts-ours-default tts-ours-default-leapfrog tts-ours-implicit tts-ours-implicit-leapfrog
+            tts-ours-implicit-leapfrog-c0)
   for name in "${tts_ours[@]}"; do
-    integ=midpoint; [[ $name == *leapfrog ]] && integ=leapfrog
-    viscous=explicit; every=$every_def
+    integ=midpoint; [[ $name == *leapfrog* ]] && integ=leapfrog
+    viscous=explicit; every=$every_def; extra=(--set time.t_end="$tts_t_end")
     [[ $name == tts-ours-implicit* ]] && { viscous=implicit; every=1; }
+    [[ $name == *-c0 ]] && extra=(--set sph.sound_speed="$p_c0" --set time.t_end="$(calc "2 * $tts_t_end")")
     record_ours "$name" "$every" --config "$repo/config/poiseuille.yaml" \
       --set geometry.width="$p_W" --set geometry.particles_across="$p_rows" --set geometry.particles_along="$p_cols" \
       --set fluid.nu="$p_nu" --set fluid.rho0="$p_rho" --set forcing.body_force="$p_F" \
-      --set time.t_end="$tts_t_end" --set time.integrator="$integ" --set time.viscous="$viscous"
+      --set time.integrator="$integ" --set time.viscous="$viscous" "${extra[@]}"
   done
 
   tts_row() {  # LABEL NUMERICS PARTICLES C DT FIRSTJSON STEPS_TOTAL WALL_TOTAL CORRECTED?
@@ -420,6 +435,7 @@ if [[ $do_tts == 1 ]]; then
       tts-ours-default-leapfrog) label="(c) ours, shipped numerics + leapfrog"; visc="explicit viscosity" ;;
       tts-ours-implicit) label="(d) ours, shipped numerics + implicit viscosity"; visc="implicit viscosity" ;;
       tts-ours-implicit-leapfrog) label="(e) ours, shipped numerics + implicit viscosity + leapfrog"; visc="implicit viscosity" ;;
+      tts-ours-implicit-leapfrog-c0) label="(f) (e) with PySPH's c0"; visc="implicit viscosity" ;;
     esac
     tts_row "$label" "$(json "$s" formulation), $(json "$s" kernel), h = $(json "$s" h_over_dx) dx, $(json "$s" integrator), $visc, adaptive dt, $(json "$s" wall) walls" \
       "$(json "$s" particles)" "$(json "$s" sound_speed)" "mean $(calc "$(json "$s" t) / $(json "$s" steps)")" \
@@ -469,6 +485,8 @@ if [[ $do_tp == 1 ]]; then
   echo "steps; our dt = min(PySPH's, our stability limit) x (1 - 1e-9), t_end = (steps - 1/2) dt (the"
   echo "last step is a half step). Per step PySPH's PEC integrator evaluates forces once, and so does"
   echo "our time.integrator=leapfrog (drift-kick-drift). Fastest of $repeat run(s) each. ratio = ours / PySPH."
+  echo "Both cases with PySPH's scheme where we have it: transport velocity (TVF), relative EOS, Adami walls,"
+  echo "summation density, no gradient correction (${tp_scheme[*]})."
   echo "Poiseuille: PySPH's physical parameters; lattice: PySPH's nu, F, rho0, cell and radius, our"
   echo "case file's c = $(fmt "${c_ours_l:-0}" .3g) m/s (PySPH's c0 = $(fmt "$(json "${P[lattice_cylinders]}" c0)" .3g))."
   echo "OMP_NUM_THREADS = threads for both; PySPH's serial build at 1 thread, its --openmp build above."
@@ -492,10 +510,11 @@ if [[ $do_tts == 1 ]]; then
   echo "that dump minus the step-0 dump's (dumps every $tts_every steps, .hdf5); ours, the publish utime"
   echo "of that SPH_STATE snapshot minus the step-0 snapshot's (recorded with lcm-logger; snapshots every"
   echo "$tts_every steps for (a), $every_def for (b) and (c), i.e. every $(fmt "$(calc "$tts_every * $p_dt")" .3g) s of simulated time;"
-  echo "every step for (d) and (e), whose dt is the acoustic limit 0.25 h / c)."
+  echo "every step for (d), (e) and (f), whose dt is the acoustic limit 0.25 h / c)."
   echo "\"dump cost removed\" subtracts PySPH's mean Solver.dump_output time per dump written so far"
   echo "(ours keeps its publishing in its wall time: a few % of a step at this size and interval, see sph_bench). One thread each (OMP_NUM_THREADS=1, PySPH serial)."
-  echo "c: PySPH's example sets c0 = 10 Vmax; ours is Morris's rule (sph.sound_speed absent)."
+  echo "c: PySPH's example sets c0 = 10 Vmax; ours is Morris's rule (sph.sound_speed absent), but for (f): PySPH's c0,"
+  echo "run to t = $(fmt "$(calc "2 * $tts_t_end")" .4g) s."
   echo
   echo "sooner = PySPH's wall s over the run's wall s (both to the first sample below $threshold; PySPH's with its dump cost)."
   echo

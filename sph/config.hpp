@@ -159,7 +159,7 @@ struct SphConfig {
   // The neighbour lists' Verlet skin (sph/neighbor_grid.hpp): fixed at
   // skin_fraction of the support, or adaptive, chosen at each rebuild from
   // the displacement per step (starting at skin_fraction)
-  SkinKind skin = SkinKind::Fixed;
+  SkinKind skin = SkinKind::Adaptive;
   double skin_fraction = 0.1;  // [supports]
   template <class V> void visit(V& v) {
     v.choice("pressure_gradient", pressure_gradient);

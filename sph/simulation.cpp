@@ -169,6 +169,11 @@ void Simulation::restore(const RestartState& s) {
   grid_->build(P.x, P.y, P.fluid);
   forces_->set_transport_step(s.last_dt);  // as the evaluation that ended the saved step
   evaluate(P);
+  // An integrator that does not evaluate its final state (the leapfrog)
+  // built the lists after its last evaluation at the checkpoint step: build
+  // them again, so the grid's count of calls since the build (the adaptive
+  // skin's displacement per call) starts at zero as there.
+  if (!integrator_->ends_evaluated()) grid_->build(P.x, P.y, P.fluid);
   max_accel_ = s.max_acceleration;  // the leapfrog's last evaluation was at its half step
   if (s.visc_ax.size() == n) {  // the lagged viscous acceleration, as the saved step left it in P.ax
     P.visc_ax = s.visc_ax;

@@ -153,6 +153,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"poiseuille_implicit", "poiseuille.yaml",
              {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.03",
               "output.checkpoint_every=300", "time.viscous=implicit"}},
+        Case{"poiseuille_implicit_leapfrog", "poiseuille.yaml",
+             {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.03",
+              "output.checkpoint_every=300", "time.viscous=implicit", "time.integrator=leapfrog"}},
         // The adaptive skin depends on the run's history: saved.
         Case{"poiseuille_adaptive_skin", "poiseuille.yaml",
              {"geometry.particles_across=10", "forcing.body_force=1", "time.t_end=0.012",
