@@ -26,6 +26,14 @@ ForceParams force_params(const Config& c, double h, double sound_speed) {
   p.gradient_correction = c.sph.gradient_correction == GradientCorrectionKind::BonetLok;
   return p;
 }
+// The primary fields a restart carries: RestartState's member and Particles'.
+struct PrimaryField {
+  Eigen::ArrayXd RestartState::*saved;
+  Eigen::ArrayXd Particles::*particles;
+};
+constexpr PrimaryField kPrimaryFields[] = {{&RestartState::x, &Particles::x},   {&RestartState::y, &Particles::y},
+                                           {&RestartState::u, &Particles::u},   {&RestartState::v, &Particles::v},
+                                           {&RestartState::rho, &Particles::rho}, {&RestartState::m, &Particles::m}};
 std::optional<ParticleShifting> shifting(const Config& c, double h) {
   if (c.sph.regularisation != RegularisationKind::Shifting) return std::nullopt;
   return ParticleShifting{c.sph.shifting_coefficient, h};
@@ -69,6 +77,10 @@ void Simulation::evaluate(Particles& P) {
   max_accel_ = std::sqrt(amax2);
 }
 
+double Simulation::transport_step(double dt) const {
+  return std::min(dt, time_step_limits(setup_.h, c_, config_.fluid.nu, 0.0).viscous);
+}
+
 double Simulation::next_dt() const {
   const bool implicit = config_.time.viscous == ViscousKind::Implicit;
   double dt = config_.time.dt
@@ -104,7 +116,7 @@ void Simulation::advance() {
   const int last_call = integrator_->evaluations_per_step();
   int calls = 0;
   Particles& P = setup_.particles;
-  forces_->set_transport_step(dt);
+  forces_->set_transport_step(transport_step(dt));
   const bool implicit = config_.time.viscous == ViscousKind::Implicit;
   if (implicit) forces_->lag_walls(P, *grid_);  // v_w of the step's start (sph/implicit_viscosity.hpp)
   integrator_->step(P, dt, [&](Particles& Q) {
@@ -144,9 +156,9 @@ bool Simulation::at_checkpoint_step() const {
 void Simulation::restore(const RestartState& s) {
   Particles& P = setup_.particles;
   const Eigen::Index n = P.size();
-  for (const Eigen::ArrayXd* a : {&s.x, &s.y, &s.u, &s.v, &s.rho, &s.m})
-    if (a->size() != n)
-      throw std::invalid_argument("checkpoint holds " + std::to_string(a->size()) +
+  for (const auto& f : kPrimaryFields)
+    if ((s.*f.saved).size() != n)
+      throw std::invalid_argument("checkpoint holds " + std::to_string((s.*f.saved).size()) +
                                   " particles, the case builds " + std::to_string(n));
   for (const Eigen::ArrayXd* a : {&s.visc_ax, &s.visc_ay})
     if (a->size() != 0 && a->size() != n)
@@ -156,18 +168,13 @@ void Simulation::restore(const RestartState& s) {
     throw std::invalid_argument("checkpoint step/time out of range (step " + std::to_string(s.step) +
                                 ", t " + std::to_string(s.t) + " s)");
   if (!(s.skin >= 0)) throw std::invalid_argument("checkpoint skin " + std::to_string(s.skin) + " m is negative");
-  P.x = s.x;
-  P.y = s.y;
-  P.u = s.u;
-  P.v = s.v;
-  P.rho = s.rho;
-  P.m = s.m;
+  for (const auto& f : kPrimaryFields) P.*f.particles = s.*f.saved;
   step_ = s.step;
   t_ = s.t;
   last_dt_ = s.last_dt;
   if (s.skin > 0) grid_->set_skin(s.skin);
   grid_->build(P.x, P.y, P.fluid);
-  forces_->set_transport_step(s.last_dt);  // as the evaluation that ended the saved step
+  forces_->set_transport_step(transport_step(s.last_dt));  // as the evaluation that ended the saved step
   evaluate(P);
   // An integrator that does not evaluate its final state (the leapfrog)
   // built the lists after its last evaluation at the checkpoint step: build
@@ -191,12 +198,7 @@ RestartState Simulation::restart_state() const {
   s.last_dt = last_dt_;
   s.max_acceleration = max_accel_;
   s.skin = grid_->skin();
-  s.x = P.x;
-  s.y = P.y;
-  s.u = P.u;
-  s.v = P.v;
-  s.rho = P.rho;
-  s.m = P.m;
+  for (const auto& f : kPrimaryFields) s.*f.saved = P.*f.particles;
   if (config_.time.viscous == ViscousKind::Implicit) {
     s.visc_ax = P.visc_ax;
     s.visc_ay = P.visc_ay;

@@ -97,6 +97,12 @@ class Simulation {
 
  private:
   void evaluate(Particles& particles);
+  // The transport velocity's step (sph/transport_velocity.hpp, v~ - v =
+  // (tau/2) a_b): dt, but at most the explicit viscous limit 0.125 h^2 / nu,
+  // so the implicit viscous step, whose dt exceeds it, regularises the
+  // particles as the explicit scheme does and shares its steady state
+  // (docs/physics.md sec. 22). The identity for explicit runs.
+  double transport_step(double dt) const;
   // The implicit viscous step at the end of a step (docs/physics.md sec. 22).
   void viscous_step(Particles& particles, double dt);
   // Sorts the fluid particles by cell (sph.reorder_every) and rebuilds the lists.
