@@ -17,10 +17,19 @@ namespace sph {
 namespace {
 
 using simd::gather;
+using simd::gather_fields;
 using simd::kLanes;
 using simd::reduce;
 using simd::Vec;
 using simd::zero_past;
+
+// Each particle's fields the pair passes gather, packed in one 64-byte
+// record (sph/simd.hpp, gather_fields): the density pass reads the first
+// four, the force pass all eight.
+enum Field : int { kX, kY, kM, kPad, kU, kV, kInvRho, kQ, kRecord };
+// The transport velocity's A terms (qxx, qxy, qyx, qyy), a 32-byte record.
+constexpr int kStressRecord = 4;
+using PackedArray = std::vector<double, AlignedAllocator<double>>;
 
 // Sums of one fluid particle's pair terms over a part of its row.
 struct PairSums {
@@ -49,7 +58,16 @@ class PairLoop final : public ForceEvaluator {
   void evaluate(Particles& P, NeighborGrid& grid) override {
     grid.update(P.x, P.y, P.fluid);
     const int n = P.size();
-    for (Eigen::ArrayXd* a : {&inv_rho_, &q_, &seen_u_, &seen_v_}) a->resize(n);  // no-op once sized
+    for (Eigen::ArrayXd* a : {&inv_rho_, &seen_u_, &seen_v_}) a->resize(n);  // no-op once sized
+    pack_.resize(kRecord * n);  // no-op once sized
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      double* r = &pack_[kRecord * i];
+      r[kX] = P.x[i];
+      r[kY] = P.y[i];
+      r[kM] = P.m[i];
+      r[kPad] = 0.0;
+    }
     if (prm_.density == DensityMethod::Summation) sum_density(P, grid);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
@@ -70,7 +88,7 @@ class PairLoop final : public ForceEvaluator {
   // rho_a = sum_b m_b W_ab over fluid and boundary neighbours, self included.
   void sum_density(Particles& P, const NeighborGrid& grid) const {
     const double w0 = k_.w(0.0);
-    const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data();
+    const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
       const NeighborGrid::Row row = grid.row(a);
@@ -80,9 +98,10 @@ class PairLoop final : public ForceEvaluator {
       Vec rho = 0.0;
       for (int k = 0; k < count; k += kLanes) {
         const int* idx = nb + k;
-        Vec dx = xa - gather(x, idx), dy = ya - gather(y, idx);
+        [[maybe_unused]] const auto [xb, yb, mb, pad] = gather_fields<kRecord, kX>(pack, idx);
+        Vec dx = xa - xb, dy = ya - yb;
         image_.apply(dx, dy);
-        Vec term = gather(m, idx) * k_.w(sqrt(dx * dx + dy * dy));
+        Vec term = mb * k_.w(sqrt(dx * dx + dy * dy));
         zero_past(term, count - k);
         rho += term;
       }
@@ -109,7 +128,7 @@ class PairLoop final : public ForceEvaluator {
   // per-particle terms, one per component (sph/transport_velocity.hpp).
   void transport_terms(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
-    for (Eigen::ArrayXd* a : {&qxx_, &qxy_, &qyx_, &qyy_}) a->resize(n);  // no-op once sized
+    stress_.resize(kStressRecord * n);  // no-op once sized
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *inv_rho = inv_rho_.data();
     const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
     const double r2_floor = 1e-12 * prm_.h * prm_.h;  // as in sum_pairs
@@ -139,10 +158,11 @@ class PairLoop final : public ForceEvaluator {
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
       const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i];
-      qxx_[i] = PressureGradient::particle_term(ru * P.tu[i], ir);
-      qxy_[i] = PressureGradient::particle_term(ru * P.tv[i], ir);
-      qyx_[i] = PressureGradient::particle_term(rv * P.tu[i], ir);
-      qyy_[i] = PressureGradient::particle_term(rv * P.tv[i], ir);
+      double* q = &stress_[kStressRecord * i];  // qxx, qxy, qyx, qyy
+      q[0] = PressureGradient::particle_term(ru * P.tu[i], ir);
+      q[1] = PressureGradient::particle_term(ru * P.tv[i], ir);
+      q[2] = PressureGradient::particle_term(rv * P.tu[i], ir);
+      q[3] = PressureGradient::particle_term(rv * P.tv[i], ir);
     }
   }
 
@@ -150,26 +170,31 @@ class PairLoop final : public ForceEvaluator {
 
   // Per-particle values the pair loop reads: 1/rho, the formulation's
   // pressure term, and the velocity the particle shows in the viscous term
-  // (its own for fluid, the Adami ghost velocity for boundary particles).
+  // (its own for fluid, the Adami ghost velocity for boundary particles);
+  // the record's second half.
   void set_particle_terms(const Particles& P, int i, double seen_u, double seen_v) {
     inv_rho_[i] = 1.0 / P.rho[i];
-    q_[i] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
     seen_u_[i] = seen_u;
     seen_v_[i] = seen_v;
+    double* r = &pack_[kRecord * i];
+    r[kU] = P.u[i];
+    r[kV] = P.v[i];
+    r[kInvRho] = inv_rho_[i];
+    r[kQ] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
   }
 
   // Sums the pair terms of fluid particle a over neighbours nb[0..count).
-  // rel(idx, valid, dx, dy, du, dv) gives, for the block of neighbours idx[0..
+  // rel(idx, valid, dx, dy, ub, vb, du, dv) gives, for the block of neighbours idx[0..
   // kLanes) of which the first `valid` belong to the row, the velocity
   // difference the viscous term uses; the continuity term always takes
   // v_a - v_b. Without kViscous the viscous term is left out (and rel unused).
   // With kCorrected the pressure and div A terms take the corrected gradient
   // (83) of sph/gradient_correction.hpp; the self pair is added by accelerate.
   template <bool kViscous, bool kCorrected, class RelativeVelocity>
-  PairSums sum_pairs(const Particles& P, int a, const int* nb, int count, RelativeVelocity&& rel) const {
-    const double *x = P.x.data(), *y = P.y.data(), *u = P.u.data(), *v = P.v.data();
-    const double *m = P.m.data(), *inv_rho = inv_rho_.data(), *q = q_.data();
-    const double xa = x[a], ya = y[a], ua = u[a], va = v[a], ia = inv_rho[a], qa = q[a];
+  PairSums sum_pairs(int a, const int* nb, int count, RelativeVelocity&& rel) const {
+    const double* pack = pack_.data();
+    const double* ra = pack + kRecord * a;
+    const double xa = ra[kX], ya = ra[kY], ua = ra[kU], va = ra[kV], ia = ra[kInvRho], qa = ra[kQ];
     [[maybe_unused]] const double nu = prm_.nu;
     const double eps_h2 = eps_h2_;  // eta h^2
     // Keeps 1/r finite for the overrun entries, which may be a itself.
@@ -177,13 +202,15 @@ class PairLoop final : public ForceEvaluator {
     Vec ax = 0.0, ay = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
     for (int k = 0; k < count; k += kLanes) {
       const int* idx = nb + k;
-      Vec dx = xa - gather(x, idx), dy = ya - gather(y, idx);
+      [[maybe_unused]] const auto [xb, yb, mb_row, pad] = gather_fields<kRecord, kX>(pack, idx);
+      const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
+      Vec dx = xa - xb, dy = ya - yb;
       image_.apply(dx, dy);
       const Vec r2 = max(dx * dx + dy * dy, Vec(r2_floor)), r = sqrt(r2);
       // One division gives both 1/r and 1/(r^2 + eta h^2).
       const Vec inv = 1.0 / (r * (r2 + eps_h2));
       Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
-      Vec mb = gather(m, idx);
+      Vec mb = mb_row;
       zero_past(f, count - k);  // entries past the row add exact zeros
       zero_past(mb, count - k);
       const Vec gx = f * dx, gy = f * dy;
@@ -194,12 +221,11 @@ class PairLoop final : public ForceEvaluator {
         px = c.a00[a] * gx + c.a01[a] * gy + w * c.cx[a];
         py = c.a10[a] * gx + c.a11[a] * gy + w * c.cy[a];
       }
-      const Vec ib = gather(inv_rho, idx);
-      const Vec s = PressureGradient::coefficient(qa, ia, gather(q, idx), ib, mb);
+      const Vec s = PressureGradient::coefficient(qa, ia, qb, ib, mb);
       if constexpr (kViscous) {
         const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, f * r2, inv * r);
         Vec du, dv;
-        rel(idx, count - k, dx, dy, du, dv);
+        rel(idx, count - k, dx, dy, ub, vb, du, dv);
         ax += -s * px + visc * du;
         ay += -s * py + visc * dv;
       } else {
@@ -208,17 +234,16 @@ class PairLoop final : public ForceEvaluator {
       }
       if constexpr (Transport::kOn) {
         // div A in the formulation's shape, -A in the place of p I.
-        const double *qxx = qxx_.data(), *qxy = qxy_.data(), *qyx = qyx_.data(), *qyy = qyy_.data();
+        const double* qa4 = &stress_[kStressRecord * a];
+        const auto [qxx, qxy, qyx, qyy] = gather_fields<kStressRecord, 0>(stress_.data(), idx);
         using PG = PressureGradient;
-        ax += PG::coefficient(qxx[a], ia, gather(qxx, idx), ib, mb) * px +
-              PG::coefficient(qxy[a], ia, gather(qxy, idx), ib, mb) * py;
-        ay += PG::coefficient(qyx[a], ia, gather(qyx, idx), ib, mb) * px +
-              PG::coefficient(qyy[a], ia, gather(qyy, idx), ib, mb) * py;
+        ax += PG::coefficient(qa4[0], ia, qxx, ib, mb) * px + PG::coefficient(qa4[1], ia, qxy, ib, mb) * py;
+        ay += PG::coefficient(qa4[2], ia, qyx, ib, mb) * px + PG::coefficient(qa4[3], ia, qyy, ib, mb) * py;
       }
-      drho += mb * ((ua - gather(u, idx)) * gx + (va - gather(v, idx)) * gy);
-      const Vec vb = mb * ib;
-      bx += vb * gx;
-      by += vb * gy;
+      drho += mb * ((ua - ub) * gx + (va - vb) * gy);
+      const Vec vol = mb * ib;
+      bx += vol * gx;
+      by += vol * gy;
     }
     return {reduce(ax), reduce(ay), reduce(drho), reduce(bx), reduce(by)};
   }
@@ -228,13 +253,14 @@ class PairLoop final : public ForceEvaluator {
   void add_corrected_self_pair(int a, double ma, double& ax, double& ay) const {
     using PG = PressureGradient;
     const double gx = k_.w(0.0) * correction_.cx[a], gy = k_.w(0.0) * correction_.cy[a];
-    const double ia = inv_rho_[a];
-    const double s = PG::coefficient(q_[a], ia, q_[a], ia, ma);
+    const double ia = inv_rho_[a], qa = pack_[kRecord * a + kQ];
+    const double s = PG::coefficient(qa, ia, qa, ia, ma);
     ax += -s * gx;
     ay += -s * gy;
     if constexpr (Transport::kOn) {
-      ax += PG::coefficient(qxx_[a], ia, qxx_[a], ia, ma) * gx + PG::coefficient(qxy_[a], ia, qxy_[a], ia, ma) * gy;
-      ay += PG::coefficient(qyx_[a], ia, qyx_[a], ia, ma) * gx + PG::coefficient(qyy_[a], ia, qyy_[a], ia, ma) * gy;
+      const double* q = &stress_[kStressRecord * a];  // qxx, qxy, qyx, qyy
+      ax += PG::coefficient(q[0], ia, q[0], ia, ma) * gx + PG::coefficient(q[1], ia, q[1], ia, ma) * gy;
+      ay += PG::coefficient(q[2], ia, q[2], ia, ma) * gx + PG::coefficient(q[3], ia, q[3], ia, ma) * gy;
     }
   }
 
@@ -242,22 +268,22 @@ class PairLoop final : public ForceEvaluator {
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int nf = P.fluid;
     const bool continuity = prm_.density == DensityMethod::Continuity;
-    const double *u = P.u.data(), *v = P.v.data(), *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
+    const double *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
     const WallContext<Kernel> ctx = context();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
-      const double ua = u[a], va = v[a];
+      const double ua = P.u[a], va = P.v[a];
       PairSums fluid = sum_pairs<kViscous, kCorrected>(
-          P, a, row.begin, static_cast<int>(row.fluid_end - row.begin),
-          [&](const int* idx, int, const Vec&, const Vec&, Vec& du, Vec& dv) {
-            du = ua - gather(u, idx);
-            dv = va - gather(v, idx);
+          a, row.begin, static_cast<int>(row.fluid_end - row.begin),
+          [&](const int*, int, const Vec&, const Vec&, const Vec& ub, const Vec& vb, Vec& du, Vec& dv) {
+            du = ua - ub;
+            dv = va - vb;
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
       const PairSums wall = sum_pairs<kViscous, kCorrected>(
-          P, a, row.fluid_end, walls,
-          [&](const int* idx, int valid, const Vec& dx, const Vec& dy, Vec& du, Vec& dv) {
+          a, row.fluid_end, walls,
+          [&](const int* idx, int valid, const Vec& dx, const Vec& dy, const Vec&, const Vec&, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
           });
       if constexpr (kCorrected) add_corrected_self_pair(a, P.m[a], fluid.ax, fluid.ay);
@@ -284,8 +310,9 @@ class PairLoop final : public ForceEvaluator {
   std::vector<Solid> solids_;
   double eps_h2_;
   double tau_ = 0.0;  // the step dt of the transport velocity [s]
-  Eigen::ArrayXd inv_rho_, q_, seen_u_, seen_v_;  // per-particle scratch, sized once
-  Eigen::ArrayXd qxx_, qxy_, qyx_, qyy_;          // A's particle terms (transport velocity only)
+  Eigen::ArrayXd inv_rho_, seen_u_, seen_v_;  // per-particle scratch, sized once
+  PackedArray pack_;    // kRecord doubles a particle (Field), sized once
+  PackedArray stress_;  // A's particle terms, kStressRecord a particle (transport velocity only)
   KernelGradientCorrection correction_;           // sph.gradient_correction: bonet_lok only
   ImplicitViscosity<Kernel, Wall> implicit_;      // time.viscous: implicit only
 };

@@ -6,6 +6,7 @@
 // zeroed with zero_past().
 #pragma once
 
+#include <array>
 #include <experimental/simd>
 
 // Forces inlining of the small helpers of the pair loops: GCC's heuristics
@@ -29,6 +30,30 @@ SPH_INLINE void zero_past(Vec& v, int valid) {
   if (valid >= kLanes) return;
   const Vec lane([](auto i) { return static_cast<double>(i); });  // folded to a constant
   stdx::where(lane >= static_cast<double>(valid), v) = 0.0;
+}
+
+// Packed records: each particle's fields in one aligned record of kStride
+// doubles (a multiple of 4), so a block's neighbours cost one vector load
+// each per four fields and a 4x4 transpose, instead of one scalar load per
+// field and lane plus the inserts that assemble them (docs/performance.md).
+// Returns fields [kFirst, kFirst + 4) of the records of idx[0..kLanes):
+// out[j][i] = records[kStride * idx[i] + kFirst + j]. The values are the
+// same doubles as gathered one by one, so results do not change.
+template <int kStride, int kFirst>
+SPH_INLINE std::array<Vec, 4> gather_fields(const double* records, const int* idx) {
+  static_assert(kStride % 4 == 0 && kFirst % 4 == 0 && kFirst + 4 <= kStride);
+#if defined(__AVX__)  // Vec is one 256-bit register; records 32-byte aligned
+  using V4 = double __attribute__((vector_size(32), may_alias));
+  auto row = [&](int i) { return *reinterpret_cast<const V4*>(records + kStride * idx[i] + kFirst); };
+  const V4 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+  const V4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+  const V4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+  return {Vec(__builtin_shufflevector(t0, t2, 0, 1, 4, 5)), Vec(__builtin_shufflevector(t1, t3, 0, 1, 4, 5)),
+          Vec(__builtin_shufflevector(t0, t2, 2, 3, 6, 7)), Vec(__builtin_shufflevector(t1, t3, 2, 3, 6, 7))};
+#else
+  auto field = [&](int j) { return Vec([&](auto i) { return records[kStride * idx[i] + kFirst + j]; }); };
+  return {field(0), field(1), field(2), field(3)};
+#endif
 }
 
 using stdx::reduce;
