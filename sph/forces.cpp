@@ -11,6 +11,7 @@
 #include "sph/walls/morris_wall.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace sph {
 
@@ -68,7 +69,8 @@ class PairLoop final : public ForceEvaluator {
       r[kM] = P.m[i];
       r[kPad] = 0.0;
     }
-    if (prm_.density == DensityMethod::Summation) sum_density(P, grid);
+    const bool summation = prm_.density == DensityMethod::Summation;
+    if (summation) sum_density(P, grid);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
       P.p[a] = prm_.eos.pressure(P.rho[a]);
@@ -77,16 +79,29 @@ class PairLoop final : public ForceEvaluator {
     update_boundary(P, grid);
     if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data());
     if constexpr (Transport::kOn) transport_terms(P, grid);
-    const bool visc = prm_.explicit_viscosity, corr = prm_.gradient_correction;
-    if (visc && !corr) accelerate<true, false>(P, grid);
-    if (visc && corr) accelerate<true, true>(P, grid);
-    if (!visc && !corr) accelerate<false, false>(P, grid);
-    if (!visc && corr) accelerate<false, true>(P, grid);
+    with_flags(prm_.explicit_viscosity, prm_.gradient_correction, summation, [&](auto visc, auto corr, auto stored) {
+      accelerate<decltype(visc)::value, decltype(corr)::value, decltype(stored)::value>(P, grid);
+    });
   }
 
  private:
+  // Calls f with three std::bool_constant of the flags: the run-time options
+  // become template arguments once per evaluation.
+  template <class F>
+  static void with_flags(bool a, bool b, bool c, F&& f) {
+    auto pick = [](bool on, auto g) { on ? g(std::true_type{}) : g(std::false_type{}); };
+    pick(a, [&](auto ta) { pick(b, [&](auto tb) { pick(c, [&](auto tc) { f(ta, tb, tc); }); }); });
+  }
+
   // rho_a = sum_b m_b W_ab over fluid and boundary neighbours, self included.
-  void sum_density(Particles& P, const NeighborGrid& grid) const {
+  // Keeps each entry's r in r_ for the force pass of the same evaluation
+  // (same list: the grid changes only in update()).
+  void sum_density(Particles& P, const NeighborGrid& grid) {
+    const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
+    if (entries > r_.capacity()) r_.reserve(entries * 9 / 8);  // headroom: no reallocation each rebuild
+    r_.resize(entries);
+    const int* first = grid.row(0).begin;  // entry e of the list is first[e]
+    double* stored_r = r_.data();
     const double w0 = k_.w(0.0);
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
 #pragma omp parallel for schedule(static)
@@ -101,7 +116,9 @@ class PairLoop final : public ForceEvaluator {
         [[maybe_unused]] const auto [xb, yb, mb, pad] = gather_fields<kRecord, kX>(pack, idx);
         Vec dx = xa - xb, dy = ya - yb;
         image_.apply(dx, dy);
-        Vec term = mb * k_.w(sqrt(dx * dx + dy * dy));
+        const Vec r = sqrt(dx * dx + dy * dy);
+        simd::store_valid(r, stored_r + (idx - first), count - k);
+        Vec term = mb * k_.w(r);
         zero_past(term, count - k);
         rho += term;
       }
@@ -190,8 +207,10 @@ class PairLoop final : public ForceEvaluator {
   // v_a - v_b. Without kViscous the viscous term is left out (and rel unused).
   // With kCorrected the pressure and div A terms take the corrected gradient
   // (83) of sph/gradient_correction.hpp; the self pair is added by accelerate.
-  template <bool kViscous, bool kCorrected, class RelativeVelocity>
-  PairSums sum_pairs(int a, const int* nb, int count, RelativeVelocity&& rel) const {
+  // With kStoredR, r of entry nb[k] is stored_r[k], the density pass's.
+  template <bool kViscous, bool kCorrected, bool kStoredR, class RelativeVelocity>
+  PairSums sum_pairs(int a, const int* nb, int count, [[maybe_unused]] const double* stored_r,
+                     RelativeVelocity&& rel) const {
     const double* pack = pack_.data();
     const double* ra = pack + kRecord * a;
     const double xa = ra[kX], ya = ra[kY], ua = ra[kU], va = ra[kV], ia = ra[kInvRho], qa = ra[kQ];
@@ -199,6 +218,7 @@ class PairLoop final : public ForceEvaluator {
     const double eps_h2 = eps_h2_;  // eta h^2
     // Keeps 1/r finite for the overrun entries, which may be a itself.
     const double r2_floor = 1e-12 * prm_.h * prm_.h;
+    [[maybe_unused]] const double r_floor = std::sqrt(r2_floor);
     Vec ax = 0.0, ay = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
     for (int k = 0; k < count; k += kLanes) {
       const int* idx = nb + k;
@@ -206,7 +226,17 @@ class PairLoop final : public ForceEvaluator {
       const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
       Vec dx = xa - xb, dy = ya - yb;
       image_.apply(dx, dy);
-      const Vec r2 = max(dx * dx + dy * dy, Vec(r2_floor)), r = sqrt(r2);
+      const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
+      Vec r;
+      if constexpr (kStoredR) {
+        // sqrt(max(d2, floor)) = max(sqrt(d2), sqrt(floor)) exactly (sqrt is
+        // correctly rounded, so monotone): the same r as computed here.
+        r = Vec(stored_r + k, simd::stdx::element_aligned);
+        simd::fill_past(r, count - k, r_floor);  // lanes past the part: other rows' entries, or unset
+        r = max(r, Vec(r_floor));
+      } else {
+        r = sqrt(r2);
+      }
       // One division gives both 1/r and 1/(r^2 + eta h^2).
       const Vec inv = 1.0 / (r * (r2 + eps_h2));
       Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
@@ -264,8 +294,11 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
-  template <bool kViscous, bool kCorrected>
+  template <bool kViscous, bool kCorrected, bool kStoredR>
   void accelerate(Particles& P, const NeighborGrid& grid) const {
+    const int* first = grid.row(0).begin;
+    // Where the parts' r start (kStoredR only: r_ is empty otherwise).
+    auto stored = [&](const int* part) { return kStoredR ? r_.data() + (part - first) : nullptr; };
     const int nf = P.fluid;
     const bool continuity = prm_.density == DensityMethod::Continuity;
     const double *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
@@ -274,15 +307,15 @@ class PairLoop final : public ForceEvaluator {
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const double ua = P.u[a], va = P.v[a];
-      PairSums fluid = sum_pairs<kViscous, kCorrected>(
-          a, row.begin, static_cast<int>(row.fluid_end - row.begin),
+      PairSums fluid = sum_pairs<kViscous, kCorrected, kStoredR>(
+          a, row.begin, static_cast<int>(row.fluid_end - row.begin), stored(row.begin),
           [&](const int*, int, const Vec&, const Vec&, const Vec& ub, const Vec& vb, Vec& du, Vec& dv) {
             du = ua - ub;
             dv = va - vb;
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
-      const PairSums wall = sum_pairs<kViscous, kCorrected>(
-          a, row.fluid_end, walls,
+      const PairSums wall = sum_pairs<kViscous, kCorrected, kStoredR>(
+          a, row.fluid_end, walls, stored(row.fluid_end),
           [&](const int* idx, int valid, const Vec& dx, const Vec& dy, const Vec&, const Vec&, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
           });
@@ -313,6 +346,7 @@ class PairLoop final : public ForceEvaluator {
   Eigen::ArrayXd inv_rho_, seen_u_, seen_v_;  // per-particle scratch, sized once
   PackedArray pack_;    // kRecord doubles a particle (Field), sized once
   PackedArray stress_;  // A's particle terms, kStressRecord a particle (transport velocity only)
+  PackedArray r_;       // r of each list entry, from the density pass (summation density only)
   KernelGradientCorrection correction_;           // sph.gradient_correction: bonet_lok only
   ImplicitViscosity<Kernel, Wall> implicit_;      // time.viscous: implicit only
 };

@@ -24,12 +24,26 @@ SPH_INLINE Vec gather(const double* x, const int* idx) {
   return Vec([&](auto i) { return x[idx[i]]; });
 }
 
-// Sets lanes i >= valid to zero (valid = entries of the block that belong to
-// the row); a no-op for full blocks.
-SPH_INLINE void zero_past(Vec& v, int valid) {
-  if (valid >= kLanes) return;
+// Lanes i >= valid of a block (valid = entries of the block that belong to
+// the row).
+SPH_INLINE auto past(int valid) {
   const Vec lane([](auto i) { return static_cast<double>(i); });  // folded to a constant
-  stdx::where(lane >= static_cast<double>(valid), v) = 0.0;
+  return lane >= static_cast<double>(valid);
+}
+
+// Sets lanes i >= valid to `value`; a no-op for full blocks.
+SPH_INLINE void fill_past(Vec& v, int valid, double value) {
+  if (valid >= kLanes) return;
+  stdx::where(past(valid), v) = value;
+}
+
+SPH_INLINE void zero_past(Vec& v, int valid) { fill_past(v, valid, 0.0); }
+
+// Stores lanes i < valid of v to p[0..valid), leaving p[valid..kLanes) alone.
+// A masked store on every block: a branch for full blocks would let the
+// compiler split the loop and contract the caller's sums differently.
+SPH_INLINE void store_valid(const Vec& v, double* p, int valid) {
+  stdx::where(!past(valid), v).copy_to(p, stdx::element_aligned);
 }
 
 // Packed records: each particle's fields in one aligned record of kStride
