@@ -61,6 +61,8 @@ class PairLoop final : public ForceEvaluator {
     const int n = P.size();
     for (Eigen::ArrayXd* a : {&inv_rho_, &seen_u_, &seen_v_}) a->resize(n);  // no-op once sized
     pack_.resize(kRecord * n);  // no-op once sized
+    // The records' first half now (the density pass reads it); the second
+    // where the particle terms are set.
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
       double* r = &pack_[kRecord * i];
@@ -117,6 +119,8 @@ class PairLoop final : public ForceEvaluator {
         Vec dx = xa - xb, dy = ya - yb;
         image_.apply(dx, dy);
         const Vec r = sqrt(dx * dx + dy * dy);
+        // Masked at the row's end: the entries past it are the next row's,
+        // maybe another thread's.
         simd::store_valid(r, stored_r + (idx - first), count - k);
         Vec term = mb * k_.w(r);
         zero_past(term, count - k);
