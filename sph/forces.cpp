@@ -80,7 +80,7 @@ class PairLoop final : public ForceEvaluator {
     }
     update_boundary(P, grid);
     if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data());
-    if constexpr (Transport::kOn) transport_terms(P, grid);
+    if constexpr (Transport::kOn) summation ? transport_terms<true>(P, grid) : transport_terms<false>(P, grid);
     with_flags(prm_.explicit_viscosity, prm_.gradient_correction, summation, [&](auto visc, auto corr, auto stored) {
       accelerate<decltype(visc)::value, decltype(corr)::value, decltype(stored)::value>(P, grid);
     });
@@ -130,6 +130,22 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
+  // r of a block of entries, r2 = max(d2, floor): with kStoredR the density
+  // pass's (stored from entry `stored` on; `valid` of the block's lanes
+  // belong to the part), else sqrt(r2). sqrt(max(d2, floor)) = max(sqrt(d2),
+  // sqrt(floor)) exactly (sqrt is correctly rounded, so monotone): the same r.
+  template <bool kStoredR>
+  static Vec block_r(const Vec& r2, [[maybe_unused]] double r_floor, [[maybe_unused]] const double* stored,
+                     [[maybe_unused]] int valid) {
+    if constexpr (kStoredR) {
+      Vec r(stored, simd::stdx::element_aligned);
+      simd::fill_past(r, valid, r_floor);  // lanes past the part: other rows' entries, or unset
+      return max(r, Vec(r_floor));
+    } else {
+      return sqrt(r2);
+    }
+  }
+
   // Boundary pressure, density and seen velocity (the wall treatment's
   // update hook), then the boundary particles' pair-loop terms.
   void update_boundary(Particles& P, const NeighborGrid& grid) {
@@ -147,27 +163,36 @@ class PairLoop final : public ForceEvaluator {
   // for boundary particles, which move with their wall) and the artificial
   // stress A = rho v (v~ - v) of every particle as the formulation's
   // per-particle terms, one per component (sph/transport_velocity.hpp).
+  // With kStoredR (summation density) r is the density pass's.
+  template <bool kStoredR>
   void transport_terms(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
     stress_.resize(kStressRecord * n);  // no-op once sized
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *inv_rho = inv_rho_.data();
+    const double* pack = pack_.data();
+    const int* first = grid.row(0).begin;
     const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
     const double r2_floor = 1e-12 * prm_.h * prm_.h;  // as in sum_pairs
+    const double r_floor = std::sqrt(r2_floor);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);  // fluid and boundary
+      const double* stored_r = kStoredR ? r_.data() + (row.begin - first) : nullptr;
       const double inv_ma = 1.0 / m[a], va = m[a] * inv_rho[a], va2_over_ma = va * va * inv_ma;
       Vec sx = 0.0, sy = 0.0;
       for (int k = 0; k < count; k += kLanes) {
         const int* idx = nb + k;
-        Vec dx = x[a] - gather(x, idx), dy = y[a] - gather(y, idx);
+        [[maybe_unused]] const auto [xb, yb, mb, pad] = gather_fields<kRecord, kX>(pack, idx);
+        [[maybe_unused]] const auto [ub, vb_, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
+        Vec dx = x[a] - xb, dy = y[a] - yb;
         image_.apply(dx, dy);
-        const Vec r = sqrt(max(dx * dx + dy * dy, Vec(r2_floor)));
+        const Vec r = block_r<kStoredR>(max(dx * dx + dy * dy, Vec(r2_floor)), r_floor,
+                                        kStoredR ? stored_r + k : nullptr, count - k);
         Vec f = k_.dw(r) / r;
         zero_past(f, count - k);
-        const Vec vb = gather(m, idx) * gather(inv_rho, idx);
+        const Vec vb = mb * ib;
         const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb, f);
         sx += c * dx;
         sy += c * dy;
@@ -231,16 +256,7 @@ class PairLoop final : public ForceEvaluator {
       Vec dx = xa - xb, dy = ya - yb;
       image_.apply(dx, dy);
       const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
-      Vec r;
-      if constexpr (kStoredR) {
-        // sqrt(max(d2, floor)) = max(sqrt(d2), sqrt(floor)) exactly (sqrt is
-        // correctly rounded, so monotone): the same r as computed here.
-        r = Vec(stored_r + k, simd::stdx::element_aligned);
-        simd::fill_past(r, count - k, r_floor);  // lanes past the part: other rows' entries, or unset
-        r = max(r, Vec(r_floor));
-      } else {
-        r = sqrt(r2);
-      }
+      const Vec r = block_r<kStoredR>(r2, r_floor, kStoredR ? stored_r + k : nullptr, count - k);
       // One division gives both 1/r and 1/(r^2 + eta h^2).
       const Vec inv = 1.0 / (r * (r2 + eps_h2));
       Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)

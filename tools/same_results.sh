@@ -14,7 +14,8 @@ a=$(realpath "$1"); b=$(realpath "$2")
 cd "$(dirname "$0")/.." || exit 2
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 # A checkpoint's header (run id, start time, t, dt, max |a|: its first 64
-# bytes) and trailing checksum differ between any two runs; the arrays follow.
+# bytes) and trailing checksum differ between any two runs; the skin and the
+# arrays follow.
 body() { tail -c +65 "$1" | head -c -8; }
 summary() { grep -v '"run_id"\|"wall_s"\|_per_s"' "$1"; }
 fail=0
