@@ -22,7 +22,9 @@
 // Boundary particles move with their wall (v~ = v, so A = 0 there) and take
 // part in a_b as neighbours, so fluid is pushed off walls as off particles.
 // Time integration (sph/integrator.hpp): the evaluation computes a_b first,
-// sets v~ - v = (dt/2) a_b with the step's dt (set_transport_step), then the
+// sets v~ - v = (dt/2) a_b with the step's dt (set_transport_step; with the
+// implicit viscous step, dt capped at the explicit viscous limit,
+// sph::Simulation::transport_step, docs/physics.md sec. 22), then the
 // rates with that A; the integrators move positions with v + (v~ - v), each
 // step displacing a particle by dt^2/2 a_b beyond v dt as the kick-drift-kick
 // scheme of [AHA13] does. Everything an evaluation uses comes from the state
