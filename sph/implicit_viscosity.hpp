@@ -253,28 +253,44 @@ class ImplicitViscosity {
         Wall::fit_weights(ctx, P, grid, w, coef_.data() + (grid.row(w).begin - base), base_u_[w], base_v_[w]);
       ghosts(grid, nf, P.size(), un, vn);
     }
-    // dt k_ab; equal for (a, b) and (b, a) to the last bit: every factor is.
-    auto coefficient = [&](int a, int b, double& dx, double& dy) {
-      dx = x[a] - x[b];
-      dy = y[a] - y[b];
+    // dt k_ab of a and neighbours given by their x, y, m, 1/rho: T = double
+    // for one, simd::Vec for a block of them. Equal for (a, b) and (b, a) to
+    // the last bit: every factor is, computed alike.
+    auto coefficient = [&](int a, auto xb, auto yb, auto mb, auto ib, auto& dx, auto& dy) {
+      using T = decltype(xb);
+      using std::max;
+      using std::sqrt;
+      dx = x[a] - xb;
+      dy = y[a] - yb;
       ctx.image.apply(dx, dy);
-      const double r2 = std::max(dx * dx + dy * dy, r2_floor), r = std::sqrt(r2);
-      return dt * morris_viscous_coefficient(m[a] * m[b], inv_rho[a], inv_rho[b], nu, r * ctx.kernel.dw(r),
-                                             1.0 / (r2 + eps_h2));
+      const T r2 = max(dx * dx + dy * dy, T(r2_floor)), r = sqrt(r2);
+      return dt * morris_viscous_coefficient(T(m[a]) * mb, inv_rho[a], ib, nu, r * ctx.kernel.dw(r),
+                                             T(1.0) / (r2 + eps_h2));
     };
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
+      using simd::Vec;
       const NeighborGrid::Row row = grid.row(a);
-      double fluid_sum = 0, gain = 0, wu = 0, wv = 0, eu = 0, ev = 0, dx, dy;
-      for (const int* j = row.begin; j != row.fluid_end; ++j) {
-        const double k = coefficient(a, *j, dx, dy), e = theta * k, e_explicit = (1.0 - theta) * k;
-        coef_[j - base] = e;
-        fluid_sum += e;
-        eu += e_explicit * (un[a] - un[*j]);  // antisymmetric pair by pair, as (66)
-        ev += e_explicit * (vn[a] - vn[*j]);
+      double gain = 0, wu = 0, wv = 0, dx, dy;
+      // Fluid neighbours four at a time (the pair loops' blocks, masked past the part).
+      const int count = static_cast<int>(row.fluid_end - row.begin);
+      double* e_row = coef_.data() + (row.begin - base);
+      Vec sum = 0.0, su = 0.0, sv = 0.0;
+      for (int k = 0; k < count; k += simd::kLanes) {
+        const int* idx = row.begin + k;
+        Vec bdx, bdy;
+        Vec kk = coefficient(a, simd::gather(x, idx), simd::gather(y, idx), simd::gather(m, idx),
+                             simd::gather(inv_rho, idx), bdx, bdy);
+        simd::zero_past(kk, count - k);
+        const Vec e = theta * kk, e_explicit = (1.0 - theta) * kk;
+        simd::store_valid(e, e_row + k, count - k);
+        sum += e;
+        su += e_explicit * (un[a] - simd::gather(un, idx));  // antisymmetric pair by pair, as (66)
+        sv += e_explicit * (vn[a] - simd::gather(vn, idx));
       }
+      const double fluid_sum = simd::reduce(sum), eu = simd::reduce(su), ev = simd::reduce(sv);
       for (const int* j = row.fluid_end; j != row.end; ++j) {
-        const double k = coefficient(a, *j, dx, dy);
+        const double k = coefficient(a, x[*j], y[*j], m[*j], inv_rho[*j], dx, dy);
         if constexpr (kFit) {  // g = 1, w = theta base + (1 - theta) v_B(v^n); theta dt k_aB by entry
           const int b = *j;
           coef_[j - base] = theta * k;
