@@ -55,9 +55,8 @@ for c in "${cases[@]}"; do
   # regularisation): give it the case file's.
   OMP_NUM_THREADS=1 "$bin_dir/solver_node" --config "$repo/config/$c.yaml" --lcm-url memq:// --no-progress \
     "${sets[@]}" --set time.t_end=1e-9 --summary-json "$work/probe.json" >/dev/null
-  reg=$(sed -n 's/^ *regularisation: *\([a-z_]*\).*/\1/p' "$repo/config/$c.yaml"); reg=${reg:-none}
   sets+=(--set sph.h_over_dx="$(json "$work/probe.json" h_over_dx)" --set time.integrator="$(json "$work/probe.json" integrator)"
-         --set sph.regularisation="$reg")
+         --set sph.regularisation="$(json "$work/probe.json" regularisation)")
   best_b=0; best_n=0; n=0
   for ((k = 0; k < repeat; k++)); do
     row=$(OMP_NUM_THREADS=$threads "$bin_dir/sph_bench" --case "$c" --sizes 1 --threads "$threads" --seconds 3 "${sets[@]}" | tail -1)

@@ -226,6 +226,7 @@ nlohmann::json SolverNode::summary(const std::string& status) const {
   j["density"] = sph::to_string(c.sph.density);
   j["integrator"] = sph::to_string(c.time.integrator);
   j["viscous"] = sph::to_string(c.time.viscous);
+  j["regularisation"] = sph::to_string(c.sph.regularisation);
   if (c.time.viscous == sph::ViscousKind::Implicit) {
     const sph::ViscousStats& v = sim_.viscous_stats();
     j["viscous_cg_iterations_mean"] = v.mean_iterations();

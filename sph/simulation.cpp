@@ -160,10 +160,10 @@ void Simulation::restore(const RestartState& s) {
     if ((s.*f.saved).size() != n)
       throw std::invalid_argument("checkpoint holds " + std::to_string((s.*f.saved).size()) +
                                   " particles, the case builds " + std::to_string(n));
-  for (const Eigen::ArrayXd* a : {&s.visc_ax, &s.visc_ay})
-    if (a->size() != 0 && a->size() != n)
-      throw std::invalid_argument("checkpoint holds " + std::to_string(a->size()) +
-                                  " viscous accelerations, the case builds " + std::to_string(n) + " particles");
+  if (s.visc_ax.size() != s.visc_ay.size() || (s.visc_ax.size() != 0 && s.visc_ax.size() != n))
+    throw std::invalid_argument("checkpoint holds " + std::to_string(s.visc_ax.size()) + " and " +
+                                std::to_string(s.visc_ay.size()) + " viscous accelerations, the case builds " +
+                                std::to_string(n) + " particles");
   if (s.step < 0 || !(s.t >= 0) || s.t > config_.time.t_end)
     throw std::invalid_argument("checkpoint step/time out of range (step " + std::to_string(s.step) +
                                 ", t " + std::to_string(s.t) + " s)");

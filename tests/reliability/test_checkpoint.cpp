@@ -276,6 +276,17 @@ TEST(Checkpoint, CorruptOrTruncatedCheckpointsAreRefused) {
   fs::remove_all(dir);
 }
 
+TEST(Checkpoint, RestoreRejectsMismatchedViscousAccelerations) {
+  const sph::Config config = config_of({"", "poiseuille.yaml", {"geometry.particles_across=8", "time.viscous=implicit"}});
+  sph::Simulation sim(config);
+  sph::RestartState s = sim.restart_state();
+  ASSERT_EQ(s.visc_ax.size(), sim.particles().size());
+  s.visc_ay.resize(0);
+  EXPECT_THROW(sim.restore(s), std::invalid_argument);
+  s.visc_ay.setZero(s.visc_ax.size());
+  EXPECT_NO_THROW(sim.restore(s));
+}
+
 TEST(Checkpoint, RestoreRejectsACheckpointOfAnotherCase) {
   const sph::Config config = config_of({"", "poiseuille.yaml", {"geometry.particles_across=8"}});
   solver::SolverNode node(config, options(""));
