@@ -9,6 +9,9 @@ constexpr int kMaxTerms = 200000;
 }
 
 double poiseuille_velocity(double y, double t, double F, double nu, double L) {
+  // At rest at t = 0, where the series converges only as 1/k^3 (it would
+  // take all kMaxTerms terms a point).
+  if (t <= 0.0) return 0.0;
   const double steady = F / (2.0 * nu) * y * (L - y);
   const double scale = 4.0 * F * L * L / (nu * M_PI * M_PI * M_PI);
   double sum = 0.0;
@@ -22,6 +25,9 @@ double poiseuille_velocity(double y, double t, double F, double nu, double L) {
 }
 
 double couette_velocity(double y, double t, double V0, double nu, double L) {
+  // The initial state: at rest but for the moving plate (the series
+  // converges only as 1/n there).
+  if (t <= 0.0) return y >= L ? V0 : 0.0;
   double sum = 0.0;
   for (int n = 1; n < kMaxTerms; ++n) {
     const double decay = std::exp(-n * n * M_PI * M_PI * nu * t / (L * L));

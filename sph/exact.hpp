@@ -1,6 +1,7 @@
 // Exact transient solutions of the channel cases, docs/physics.md eqs. (33)
 // and (34) (Morris, Fox & Zhu 1997 secs. 3.1-3.2; docs/references.md), as
-// Fourier series summed until the terms fall below round-off.
+// Fourier series summed until the terms fall below round-off; at t <= 0
+// the initial state itself (fluid at rest), where the series converges slowest.
 #pragma once
 
 

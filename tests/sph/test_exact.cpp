@@ -11,7 +11,9 @@ constexpr double L = 1e-3, nu = 1e-6, F = 1e-4, V0 = 1.25e-5;
 
 TEST(Exact, PoiseuilleStartsAtRestAndReachesTheParabola) {
   for (double y : {0.1 * L, 0.5 * L, 0.9 * L}) {
-    EXPECT_NEAR(sph::poiseuille_velocity(y, 0.0, F, nu, L), 0.0, 1e-9 * V0);
+    EXPECT_EQ(sph::poiseuille_velocity(y, 0.0, F, nu, L), 0.0);
+    // Just after the start the series itself: the fluid has moved F t.
+    EXPECT_NEAR(sph::poiseuille_velocity(y, 1e-4, F, nu, L), F * 1e-4, 1e-6 * F * 1e-4);
     EXPECT_NEAR(sph::poiseuille_velocity(y, 50.0, F, nu, L), F / (2 * nu) * y * (L - y), 1e-12 * V0);
   }
   EXPECT_NEAR(sph::poiseuille_velocity(0.5 * L, 100.0, F, nu, L), F * L * L / (8 * nu), 1e-12 * V0);
@@ -21,9 +23,10 @@ TEST(Exact, PoiseuilleStartsAtRestAndReachesTheParabola) {
 
 TEST(Exact, CouetteStartsAtRestAndReachesTheLine) {
   for (double y : {0.1 * L, 0.5 * L, 0.9 * L}) {
-    EXPECT_NEAR(sph::couette_velocity(y, 0.0, V0, nu, L), 0.0, 1e-4 * V0);
+    EXPECT_EQ(sph::couette_velocity(y, 0.0, V0, nu, L), 0.0);
     EXPECT_NEAR(sph::couette_velocity(y, 50.0, V0, nu, L), V0 * y / L, 1e-12 * V0);
   }
+  EXPECT_EQ(sph::couette_velocity(L, 0.0, V0, nu, L), V0);
   EXPECT_NEAR(sph::couette_velocity(0.0, 0.2, V0, nu, L), 0.0, 1e-15);
   EXPECT_NEAR(sph::couette_velocity(L, 0.2, V0, nu, L), V0, 1e-12 * V0);
 }
