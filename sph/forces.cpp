@@ -290,7 +290,9 @@ class PairLoop final : public ForceEvaluator {
         ax += PG::coefficient(qa4[0], ia, qxx, ib, mb) * px + PG::coefficient(qa4[1], ia, qxy, ib, mb) * py;
         ay += PG::coefficient(qa4[2], ia, qyx, ib, mb) * px + PG::coefficient(qa4[3], ia, qyy, ib, mb) * py;
       }
-      drho += mb * ((ua - ub) * gx + (va - vb) * gy);
+      // The continuity rate only where it is used: kStoredR means
+      // summation density (the only other method).
+      if constexpr (!kStoredR) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
       const Vec vol = mb * ib;
       bx += vol * gx;
       by += vol * gy;
