@@ -188,14 +188,15 @@ class PairLoop final : public ForceEvaluator {
         [[maybe_unused]] const auto [ub, vb_, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
         Vec dx = x[a] - xb, dy = y[a] - yb;
         image_.apply(dx, dy);
-        const Vec r = block_r<kStoredR>(max(dx * dx + dy * dy, Vec(r2_floor)), r_floor,
-                                        kStoredR ? stored_r + k : nullptr, count - k);
-        Vec f = k_.dw(r) / r;
+        const Vec r2 = max(dx * dx + dy * dy, Vec(r2_floor));
+        const Vec r = block_r<kStoredR>(r2, r_floor, kStoredR ? stored_r + k : nullptr, count - k);
+        const Vec inv = 1.0 / (r * (r2 + eps_h2_));  // as in sum_pairs: the same grad W
+        Vec f = k_.dw(r) * inv * (r2 + eps_h2_);
         zero_past(f, count - k);
         const Vec vb = mb * ib;
-        const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb, f);
-        sx += c * dx;
-        sy += c * dy;
+        const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb);
+        sx += c * (f * dx);
+        sy += c * (f * dy);
       }
       P.tu[a] = scale * reduce(sx);
       P.tv[a] = scale * reduce(sy);
@@ -273,7 +274,7 @@ class PairLoop final : public ForceEvaluator {
       }
       const Vec s = PressureGradient::coefficient(qa, ia, qb, ib, mb);
       if constexpr (kViscous) {
-        const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, f * r2, inv * r);
+        const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, (f * r2) * (inv * r));
         Vec du, dv;
         rel(idx, count - k, dx, dy, ub, vb, du, dv);
         ax += -s * px + visc * du;

@@ -264,8 +264,8 @@ class ImplicitViscosity {
       dy = y[a] - yb;
       ctx.image.apply(dx, dy);
       const T r2 = max(dx * dx + dy * dy, T(r2_floor)), r = sqrt(r2);
-      return dt * morris_viscous_coefficient(T(m[a]) * mb, inv_rho[a], ib, nu, r * ctx.kernel.dw(r),
-                                             T(1.0) / (r2 + eps_h2));
+      return dt * morris_viscous_coefficient(T(m[a]) * mb, inv_rho[a], ib, nu,
+                                             r * ctx.kernel.dw(r) * (T(1.0) / (r2 + eps_h2)));
     };
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {

@@ -6,15 +6,15 @@
 
 namespace sph {
 
-// Scalar multiplying v_ab for one pair, from the inverse densities,
-// r_dot_grad = r_ab . grad_a W_ab = r dW/dr and inv_denominator =
-// 1 / (|r_ab|^2 + eta h^2). With mu = rho nu,
+// Scalar multiplying v_ab for one pair, from the inverse densities and
+// q = (r_ab . grad_a W_ab) / (|r_ab|^2 + eta h^2) = r (dW/dr) / (r^2 + eta h^2),
+// a pair's geometry alone (the force pass reads it from the list's stored
+// pair geometry). With mu = rho nu,
 // (mu_a + mu_b) / (rho_a rho_b) = nu (1/rho_a + 1/rho_b).
 // T: double or simd::Vec.
 template <class T>
-T morris_viscous_coefficient(T mb, double inv_rhoa, T inv_rhob, double nu, T r_dot_grad,
-                             T inv_denominator) {
-  return mb * nu * (inv_rhoa + inv_rhob) * r_dot_grad * inv_denominator;
+T morris_viscous_coefficient(T mb, double inv_rhoa, T inv_rhob, double nu, T q) {
+  return mb * nu * (inv_rhoa + inv_rhob) * q;
 }
 
 }  // namespace sph

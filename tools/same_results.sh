@@ -7,6 +7,8 @@
 # summaries (errors, density variation, residuals; not the run id or the
 # timings) must match byte for byte. For changes meant to move only where
 # values come from (docs/performance.md). One thread, one run at a time.
+# A setup that differs prints the largest relative difference of its
+# summaries' numbers, to tell round-off from a real change.
 #   tools/same_results.sh BEFORE/solver_node AFTER/solver_node
 set -uo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 SOLVER_NODE_A SOLVER_NODE_B" >&2; exit 2; }
@@ -32,7 +34,23 @@ while read -r name cfg sets; do
      cmp -s <(summary "$work/a-$name/s.json") <(summary "$work/b-$name/s.json"); then
     echo "identical: $name"
   else
-    echo "DIFFER: $name"; fail=1
+    # How far apart: the largest relative difference of the summaries'
+    # numbers (round-off, or a real change?).
+    echo "DIFFER: $name (largest relative difference of the summaries' numbers: $(python3 - "$work/a-$name/s.json" "$work/b-$name/s.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+skip = {"run_id", "wall_s"}
+worst, key = 0.0, "-"
+for k, va in a.items():
+    vb = b.get(k)
+    if k in skip or k.endswith("_per_s") or not isinstance(va, (int, float)) or not isinstance(vb, (int, float)):
+        continue
+    d = abs(va - vb) / max(abs(va), abs(vb), 1e-300)
+    if d > worst:
+        worst, key = d, k
+print(f"{worst:.2e} in {key}")
+PY
+))"; fail=1
   fi
 done <<'LIST'
 poiseuille poiseuille --set time.t_end=0.02
