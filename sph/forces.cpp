@@ -25,9 +25,10 @@ using simd::Vec;
 using simd::zero_past;
 
 // Each particle's fields the pair passes gather, packed in one 64-byte
-// record (sph/simd.hpp, gather_fields): the density pass reads the first
-// four, the force pass all eight.
-enum Field : int { kX, kY, kM, kPad, kU, kV, kInvRho, kQ, kRecord };
+// record (sph/simd.hpp, gather_fields): the pair-geometry pass reads x, y,
+// m, the force pass m and the second half, the transport velocity's pass
+// V^2 = (m / rho)^2.
+enum Field : int { kX, kY, kM, kVol2, kU, kV, kInvRho, kQ, kRecord };
 // The transport velocity's A terms (qxx, qxy, qyx, qyy), a 32-byte record.
 constexpr int kStressRecord = 4;
 using PackedArray = std::vector<double, AlignedAllocator<double>>;
@@ -69,10 +70,10 @@ class PairLoop final : public ForceEvaluator {
       r[kX] = P.x[i];
       r[kY] = P.y[i];
       r[kM] = P.m[i];
-      r[kPad] = 0.0;
+      r[kVol2] = 0.0;  // set with the particle terms
     }
     const bool summation = prm_.density == DensityMethod::Summation;
-    if (summation) sum_density(P, grid);
+    summation ? pair_geometry<true>(P, grid) : pair_geometry<false>(P, grid);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
       P.p[a] = prm_.eos.pressure(P.rho[a]);
@@ -80,9 +81,9 @@ class PairLoop final : public ForceEvaluator {
     }
     update_boundary(P, grid);
     if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data());
-    if constexpr (Transport::kOn) summation ? transport_terms<true>(P, grid) : transport_terms<false>(P, grid);
-    with_flags(prm_.explicit_viscosity, prm_.gradient_correction, summation, [&](auto visc, auto corr, auto stored) {
-      accelerate<decltype(visc)::value, decltype(corr)::value, decltype(stored)::value>(P, grid);
+    if constexpr (Transport::kOn) transport_terms(P, grid);
+    with_flags(prm_.explicit_viscosity, prm_.gradient_correction, !summation, [&](auto visc, auto corr, auto cont) {
+      accelerate<decltype(visc)::value, decltype(corr)::value, decltype(cont)::value>(P, grid);
     });
   }
 
@@ -95,16 +96,27 @@ class PairLoop final : public ForceEvaluator {
     pick(a, [&](auto ta) { pick(b, [&](auto tb) { pick(c, [&](auto tc) { f(ta, tb, tc); }); }); });
   }
 
-  // rho_a = sum_b m_b W_ab over fluid and boundary neighbours, self included.
-  // Keeps each entry's r in r_ for the force pass of the same evaluation
-  // (same list: the grid changes only in update()).
-  void sum_density(Particles& P, const NeighborGrid& grid) {
+  // One pass over the fluid rows (fluid and boundary entries) that gives
+  // every entry its pair geometry, which the later passes of the evaluation
+  // read instead of computing it again from the positions (the same list:
+  // the grid changes only in update()): grad_a W_ab = (gx, gy), the viscous
+  // term's q = r dW/dr / (r^2 + eta h^2) and, for the gradient correction,
+  // W_ab. With kSummation also rho_a = sum_b m_b W_ab, self included.
+  // r2 = max(d2, floor) keeps 1/r finite for the entries past a row's end,
+  // which may be a itself (their terms are zeroed where they are read); for
+  // the rows' own entries the floor (1e-6 h in r) is never reached.
+  template <bool kSummation>
+  void pair_geometry(Particles& P, const NeighborGrid& grid) {
     const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
-    if (entries > r_.capacity()) r_.reserve(entries * 9 / 8);  // headroom: no reallocation each rebuild
-    r_.resize(entries);
+    const bool keep_w = prm_.gradient_correction;
+    for (PackedArray* v : {&gx_, &gy_, &q_, &w_}) {
+      if (v == &w_ && !keep_w) continue;
+      if (entries > v->capacity()) v->reserve(entries * 9 / 8);  // headroom: no reallocation each rebuild
+      v->resize(entries);
+    }
     const int* first = grid.row(0).begin;  // entry e of the list is first[e]
-    double* stored_r = r_.data();
-    const double w0 = k_.w(0.0);
+    const double w0 = k_.w(0.0), eps_h2 = eps_h2_;
+    const double r2_floor = 1e-12 * prm_.h * prm_.h;
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
@@ -115,35 +127,39 @@ class PairLoop final : public ForceEvaluator {
       Vec rho = 0.0;
       for (int k = 0; k < count; k += kLanes) {
         const int* idx = nb + k;
-        [[maybe_unused]] const auto [xb, yb, mb, pad] = gather_fields<kRecord, kX>(pack, idx);
+        const size_t e = static_cast<size_t>(idx - first);
+        const int valid = count - k;  // stores masked at the row's end: the entries past it are the next row's
+        [[maybe_unused]] const auto [xb, yb, mb, unset] = gather_fields<kRecord, kX>(pack, idx);
         Vec dx = xa - xb, dy = ya - yb;
         image_.apply(dx, dy);
-        const Vec r = sqrt(dx * dx + dy * dy);
-        // Masked at the row's end: the entries past it are the next row's,
-        // maybe another thread's.
-        simd::store_valid(r, stored_r + (idx - first), count - k);
-        Vec term = mb * k_.w(r);
-        zero_past(term, count - k);
-        rho += term;
+        const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
+        const Vec r = sqrt(r2);  // W and dW/dr of the same r share their powers
+        if (kSummation || keep_w) {
+          const Vec w = k_.w(r);
+          if (keep_w) simd::store_valid(w, w_.data() + e, valid);
+          if constexpr (kSummation) {
+            Vec term = mb * w;
+            zero_past(term, valid);
+            rho += term;
+          }
+        }
+        // One division gives both 1/r and 1/(r^2 + eta h^2).
+        const Vec inv = 1.0 / (r * (r2 + eps_h2));
+        const Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
+        simd::store_valid(f * dx, gx_.data() + e, valid);
+        simd::store_valid(f * dy, gy_.data() + e, valid);
+        simd::store_valid((f * r2) * (inv * r), q_.data() + e, valid);
       }
-      P.rho[a] = m[a] * w0 + reduce(rho);
+      if constexpr (kSummation) P.rho[a] = m[a] * w0 + reduce(rho);
     }
   }
 
-  // r of a block of entries, r2 = max(d2, floor): with kStoredR the density
-  // pass's (stored from entry `stored` on; `valid` of the block's lanes
-  // belong to the part), else sqrt(r2). sqrt(max(d2, floor)) = max(sqrt(d2),
-  // sqrt(floor)) exactly (sqrt is correctly rounded, so monotone): the same r.
-  template <bool kStoredR>
-  static Vec block_r(const Vec& r2, [[maybe_unused]] double r_floor, [[maybe_unused]] const double* stored,
-                     [[maybe_unused]] int valid) {
-    if constexpr (kStoredR) {
-      Vec r(stored, simd::stdx::element_aligned);
-      simd::fill_past(r, valid, r_floor);  // lanes past the part: other rows' entries, or unset
-      return max(r, Vec(r_floor));
-    } else {
-      return sqrt(r2);
-    }
+  // The stored pair geometry of entries [e, e + kLanes), zero past the
+  // block's `valid` lanes (other rows' entries, or unset).
+  SPH_INLINE static Vec stored(const PackedArray& v, size_t e, int valid) {
+    Vec out(v.data() + e, simd::stdx::element_aligned);
+    zero_past(out, valid);
+    return out;
   }
 
   // Boundary pressure, density and seen velocity (the wall treatment's
@@ -163,40 +179,28 @@ class PairLoop final : public ForceEvaluator {
   // for boundary particles, which move with their wall) and the artificial
   // stress A = rho v (v~ - v) of every particle as the formulation's
   // per-particle terms, one per component (sph/transport_velocity.hpp).
-  // With kStoredR (summation density) r is the density pass's.
-  template <bool kStoredR>
+  // grad_a W_ab is the pair geometry's.
   void transport_terms(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
     stress_.resize(kStressRecord * n);  // no-op once sized
-    const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *inv_rho = inv_rho_.data();
+    const double *m = P.m.data(), *inv_rho = inv_rho_.data();
     const double* pack = pack_.data();
     const int* first = grid.row(0).begin;
     const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
-    const double r2_floor = 1e-12 * prm_.h * prm_.h;  // as in sum_pairs
-    const double r_floor = std::sqrt(r2_floor);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);  // fluid and boundary
-      const double* stored_r = kStoredR ? r_.data() + (row.begin - first) : nullptr;
+      const size_t e0 = static_cast<size_t>(row.begin - first);
       const double inv_ma = 1.0 / m[a], va = m[a] * inv_rho[a], va2_over_ma = va * va * inv_ma;
       Vec sx = 0.0, sy = 0.0;
       for (int k = 0; k < count; k += kLanes) {
         const int* idx = nb + k;
-        [[maybe_unused]] const auto [xb, yb, mb, pad] = gather_fields<kRecord, kX>(pack, idx);
-        [[maybe_unused]] const auto [ub, vb_, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
-        Vec dx = x[a] - xb, dy = y[a] - yb;
-        image_.apply(dx, dy);
-        const Vec r2 = max(dx * dx + dy * dy, Vec(r2_floor));
-        const Vec r = block_r<kStoredR>(r2, r_floor, kStoredR ? stored_r + k : nullptr, count - k);
-        const Vec inv = 1.0 / (r * (r2 + eps_h2_));  // as in sum_pairs: the same grad W
-        Vec f = k_.dw(r) * inv * (r2 + eps_h2_);
-        zero_past(f, count - k);
-        const Vec vb = mb * ib;
-        const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb);
-        sx += c * (f * dx);
-        sy += c * (f * dy);
+        const Vec vb2([&](auto i) { return pack[kRecord * idx[i] + kVol2]; });
+        const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb2);
+        sx += c * stored(gx_, e0 + k, count - k);
+        sy += c * stored(gy_, e0 + k, count - k);
       }
       P.tu[a] = scale * reduce(sx);
       P.tv[a] = scale * reduce(sy);
@@ -228,55 +232,54 @@ class PairLoop final : public ForceEvaluator {
     r[kV] = P.v[i];
     r[kInvRho] = inv_rho_[i];
     r[kQ] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
+    const double vol = P.m[i] * inv_rho_[i];
+    r[kVol2] = vol * vol;
   }
 
-  // Sums the pair terms of fluid particle a over neighbours nb[0..count).
+  // Sums the pair terms of fluid particle a over neighbours nb[0..count),
+  // list entries e0... (their pair geometry: pair_geometry()).
   // rel(idx, valid, dx, dy, ub, vb, du, dv) gives, for the block of neighbours idx[0..
   // kLanes) of which the first `valid` belong to the row, the velocity
   // difference the viscous term uses; the continuity term always takes
   // v_a - v_b. Without kViscous the viscous term is left out (and rel unused).
+  // dx, dy (r_a - r_b) are computed only with kOffsets (else zero): the wall
+  // treatments' rel may take them, the fluid part's does not.
   // With kCorrected the pressure and div A terms take the corrected gradient
   // (83) of sph/gradient_correction.hpp; the self pair is added by accelerate.
-  // With kStoredR, r of entry nb[k] is stored_r[k], the density pass's.
-  template <bool kViscous, bool kCorrected, bool kStoredR, class RelativeVelocity>
-  PairSums sum_pairs(int a, const int* nb, int count, [[maybe_unused]] const double* stored_r,
-                     RelativeVelocity&& rel) const {
+  // With kContinuity the continuity rate too.
+  template <bool kViscous, bool kCorrected, bool kContinuity, bool kOffsets, class RelativeVelocity>
+  PairSums sum_pairs(int a, const int* nb, int count, size_t e0, RelativeVelocity&& rel) const {
     const double* pack = pack_.data();
     const double* ra = pack + kRecord * a;
     const double xa = ra[kX], ya = ra[kY], ua = ra[kU], va = ra[kV], ia = ra[kInvRho], qa = ra[kQ];
     [[maybe_unused]] const double nu = prm_.nu;
-    const double eps_h2 = eps_h2_;  // eta h^2
-    // Keeps 1/r finite for the overrun entries, which may be a itself.
-    const double r2_floor = 1e-12 * prm_.h * prm_.h;
-    [[maybe_unused]] const double r_floor = std::sqrt(r2_floor);
     Vec ax = 0.0, ay = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
     for (int k = 0; k < count; k += kLanes) {
       const int* idx = nb + k;
-      [[maybe_unused]] const auto [xb, yb, mb_row, pad] = gather_fields<kRecord, kX>(pack, idx);
+      const int valid = count - k;
+      const size_t e = e0 + static_cast<size_t>(k);
       const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
-      Vec dx = xa - xb, dy = ya - yb;
-      image_.apply(dx, dy);
-      const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
-      const Vec r = block_r<kStoredR>(r2, r_floor, kStoredR ? stored_r + k : nullptr, count - k);
-      // One division gives both 1/r and 1/(r^2 + eta h^2).
-      const Vec inv = 1.0 / (r * (r2 + eps_h2));
-      Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
-      Vec mb = mb_row;
-      zero_past(f, count - k);  // entries past the row add exact zeros
-      zero_past(mb, count - k);
-      const Vec gx = f * dx, gy = f * dy;
+      Vec mb([&](auto i) { return pack[kRecord * idx[i] + kM]; });
+      Vec dx = 0.0, dy = 0.0;
+      if constexpr (kOffsets) {
+        dx = xa - Vec([&](auto i) { return pack[kRecord * idx[i] + kX]; });
+        dy = ya - Vec([&](auto i) { return pack[kRecord * idx[i] + kY]; });
+        image_.apply(dx, dy);
+      }
+      zero_past(mb, valid);  // entries past the row add exact zeros
+      const Vec gx = stored(gx_, e, valid), gy = stored(gy_, e, valid);
       Vec px = gx, py = gy;  // the gradient the pressure-like terms take
       if constexpr (kCorrected) {
         const KernelGradientCorrection& c = correction_;
-        const Vec w = k_.w(r);
+        const Vec w(w_.data() + e, simd::stdx::element_aligned);
         px = c.a00[a] * gx + c.a01[a] * gy + w * c.cx[a];
         py = c.a10[a] * gx + c.a11[a] * gy + w * c.cy[a];
       }
       const Vec s = PressureGradient::coefficient(qa, ia, qb, ib, mb);
       if constexpr (kViscous) {
-        const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, (f * r2) * (inv * r));
+        const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, Vec(q_.data() + e, simd::stdx::element_aligned));
         Vec du, dv;
-        rel(idx, count - k, dx, dy, ub, vb, du, dv);
+        rel(idx, valid, dx, dy, ub, vb, du, dv);
         ax += -s * px + visc * du;
         ay += -s * py + visc * dv;
       } else {
@@ -291,9 +294,7 @@ class PairLoop final : public ForceEvaluator {
         ax += PG::coefficient(qa4[0], ia, qxx, ib, mb) * px + PG::coefficient(qa4[1], ia, qxy, ib, mb) * py;
         ay += PG::coefficient(qa4[2], ia, qyx, ib, mb) * px + PG::coefficient(qa4[3], ia, qyy, ib, mb) * py;
       }
-      // The continuity rate only where it is used: kStoredR means
-      // summation density (the only other method).
-      if constexpr (!kStoredR) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
+      if constexpr (kContinuity) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
       const Vec vol = mb * ib;
       bx += vol * gx;
       by += vol * gy;
@@ -317,35 +318,33 @@ class PairLoop final : public ForceEvaluator {
     }
   }
 
-  template <bool kViscous, bool kCorrected, bool kStoredR>
+  template <bool kViscous, bool kCorrected, bool kContinuity>
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int* first = grid.row(0).begin;
-    // Where the parts' r start (kStoredR only: r_ is empty otherwise).
-    auto stored = [&](const int* part) { return kStoredR ? r_.data() + (part - first) : nullptr; };
+    auto entry = [&](const int* part) { return static_cast<size_t>(part - first); };
     const int nf = P.fluid;
-    const bool continuity = prm_.density == DensityMethod::Continuity;
     const double *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
     const WallContext<Kernel> ctx = context();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const double ua = P.u[a], va = P.v[a];
-      PairSums fluid = sum_pairs<kViscous, kCorrected, kStoredR>(
-          a, row.begin, static_cast<int>(row.fluid_end - row.begin), stored(row.begin),
+      PairSums fluid = sum_pairs<kViscous, kCorrected, kContinuity, false>(
+          a, row.begin, static_cast<int>(row.fluid_end - row.begin), entry(row.begin),
           [&](const int*, int, const Vec&, const Vec&, const Vec& ub, const Vec& vb, Vec& du, Vec& dv) {
             du = ua - ub;
             dv = va - vb;
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
-      const PairSums wall = sum_pairs<kViscous, kCorrected, kStoredR>(
-          a, row.fluid_end, walls, stored(row.fluid_end),
+      const PairSums wall = sum_pairs<kViscous, kCorrected, kContinuity, true>(
+          a, row.fluid_end, walls, entry(row.fluid_end),
           [&](const int* idx, int valid, const Vec& dx, const Vec& dy, const Vec&, const Vec&, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
           });
       if constexpr (kCorrected) add_corrected_self_pair(a, P.m[a], fluid.ax, fluid.ay);
       P.ax[a] = fluid.ax + wall.ax + prm_.gx;
       P.ay[a] = fluid.ay + wall.ay + prm_.gy;
-      P.drho[a] = continuity ? fluid.drho + wall.drho : 0.0;
+      P.drho[a] = fluid.drho + wall.drho;  // zero without kContinuity
       const double bx = fluid.bx + wall.bx, by = fluid.by + wall.by;
       P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
       P.grad_cx[a] = bx;
@@ -369,7 +368,10 @@ class PairLoop final : public ForceEvaluator {
   Eigen::ArrayXd inv_rho_, seen_u_, seen_v_;  // per-particle scratch, sized once
   PackedArray pack_;    // kRecord doubles a particle (Field), sized once
   PackedArray stress_;  // A's particle terms, kStressRecord a particle (transport velocity only)
-  PackedArray r_;       // r of each list entry, from the density pass (summation density only)
+  // Each list entry's pair geometry (entry e at [e]; pair_geometry()):
+  // grad_a W_ab = (gx, gy), q = r dW/dr / (r^2 + eta h^2), W_ab (gradient
+  // correction only).
+  PackedArray gx_, gy_, q_, w_;
   KernelGradientCorrection correction_;           // sph.gradient_correction: bonet_lok only
   ImplicitViscosity<Kernel, Wall> implicit_;      // time.viscous: implicit only
 };

@@ -42,11 +42,11 @@ struct NoTransportVelocity {
 struct TransportVelocity {
   static constexpr bool kOn = true;
 
-  // The pair term of a_b,a / (-p_b) over grad_a W_ab: (V_a^2 + V_b^2) / m_a;
-  // T is double or simd::Vec.
+  // The pair term of a_b,a / (-p_b) over grad_a W_ab: (V_a^2 + V_b^2) / m_a,
+  // from V_a^2 / m_a, 1 / m_a and V_b^2; T is double or simd::Vec.
   template <class T>
-  static T background_coefficient(double va2_over_ma, double inv_ma, T vb) {
-    return va2_over_ma + vb * vb * inv_ma;
+  static T background_coefficient(double va2_over_ma, double inv_ma, T vb2) {
+    return va2_over_ma + vb2 * inv_ma;
   }
 };
 
