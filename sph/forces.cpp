@@ -80,7 +80,7 @@ class PairLoop final : public ForceEvaluator {
       set_particle_terms(P, a, P.u[a], P.v[a]);
     }
     update_boundary(P, grid);
-    if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data());
+    if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data(), w_.data(), gx_.data(), gy_.data());
     if constexpr (Transport::kOn) transport_terms(P, grid);
     with_flags(prm_.explicit_viscosity, prm_.gradient_correction, !summation, [&](auto visc, auto corr, auto cont) {
       accelerate<decltype(visc)::value, decltype(corr)::value, decltype(cont)::value>(P, grid);

@@ -40,10 +40,12 @@ struct KernelGradientCorrection {
   Eigen::ArrayXd a00, a01, a10, a11, cx, cy;
 
   // Fills A_a and c_a for the fluid particles from positions and 1/rho of
-  // every particle (fluid and boundary); a grid row lists b != a.
+  // every particle (fluid and boundary); a grid row lists b != a. The
+  // pairs' W_ab and grad_a W_ab = (gx, gy) come from the force pass's pair
+  // geometry (sph/forces.cpp), list entry e at w[e], gx[e], gy[e].
   template <class Kernel>
   void update(const Kernel& k, const PeriodicImage& image, const Particles& P, const NeighborGrid& grid,
-              const double* inv_rho) {
+              const double* inv_rho, const double* w, const double* grad_x, const double* grad_y) {
     using simd::gather;
     using simd::kLanes;
     using simd::reduce;
@@ -53,28 +55,30 @@ struct KernelGradientCorrection {
     for (Eigen::ArrayXd* c : {&a00, &a01, &a10, &a11, &cx, &cy}) c->resize(nf);  // no-op once sized
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data();
     const double w0 = k.w(0.0);
-    const double r2_floor = 1e-12 * k.support * k.support;  // overrun entries may be a itself
+    const int* first = grid.row(0).begin;
+    auto stored = [](const double* v) { return Vec(v, simd::stdx::element_aligned); };
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);
-      // With d = x_a - x_b: grad_a W_ab = f d and x_b - x_a = -d.
+      const size_t e0 = static_cast<size_t>(nb - first);
+      // With d = x_a - x_b: x_b - x_a = -d.
       Vec s = 0.0, gx = 0.0, gy = 0.0, gxx = 0.0, gxy = 0.0, gyy = 0.0, mx = 0.0, my = 0.0;
       for (int i = 0; i < count; i += kLanes) {
         const int* idx = nb + i;
         Vec dx = x[a] - gather(x, idx), dy = y[a] - gather(y, idx);
         image.apply(dx, dy);
-        const Vec r = sqrt(max(dx * dx + dy * dy, Vec(r2_floor)));
         Vec vb = gather(m, idx) * gather(inv_rho, idx);
-        zero_past(vb, count - i);
-        const Vec vw = vb * k.w(r), vf = vb * k.dw(r) / r;
+        zero_past(vb, count - i);  // the entries past the row add exact zeros
+        const size_t e = e0 + static_cast<size_t>(i);
+        const Vec vw = vb * stored(w + e), vgx = vb * stored(grad_x + e), vgy = vb * stored(grad_y + e);
         s += vw;
-        gx += vf * dx;
-        gy += vf * dy;
-        gxx += vf * dx * dx;
-        gxy += vf * dx * dy;
-        gyy += vf * dy * dy;
+        gx += vgx;
+        gy += vgy;
+        gxx += vgx * dx;
+        gxy += vgx * dy;
+        gyy += vgy * dy;
         mx += vw * dx;
         my += vw * dy;
       }
