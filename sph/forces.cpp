@@ -100,17 +100,18 @@ class PairLoop final : public ForceEvaluator {
   // every entry its pair geometry, which the later passes of the evaluation
   // read instead of computing it again from the positions (the same list:
   // the grid changes only in update()): grad_a W_ab = (gx, gy), the viscous
-  // term's q = r dW/dr / (r^2 + eta h^2) and, for the gradient correction,
-  // W_ab. With kSummation also rho_a = sum_b m_b W_ab, self included.
+  // term's q = r dW/dr / (r^2 + eta h^2) (explicit viscosity only) and, for
+  // the gradient correction, W_ab. With kSummation also rho_a = sum_b m_b W_ab, self included.
   // r2 = max(d2, floor) keeps 1/r finite for the entries past a row's end,
   // which may be a itself (their terms are zeroed where they are read); for
   // the rows' own entries the floor (1e-6 h in r) is never reached.
   template <bool kSummation>
   void pair_geometry(Particles& P, const NeighborGrid& grid) {
     const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
-    const bool keep_w = prm_.gradient_correction;
+    // q only for the explicit viscous term, W only for the correction.
+    const bool keep_q = prm_.explicit_viscosity, keep_w = prm_.gradient_correction;
     for (PackedArray* v : {&gx_, &gy_, &q_, &w_}) {
-      if (v == &w_ && !keep_w) continue;
+      if ((v == &q_ && !keep_q) || (v == &w_ && !keep_w)) continue;
       if (entries > v->capacity()) v->reserve(entries * 9 / 8);  // headroom: no reallocation each rebuild
       v->resize(entries);
     }
@@ -148,7 +149,7 @@ class PairLoop final : public ForceEvaluator {
         const Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
         simd::store_valid(f * dx, gx_.data() + e, valid);
         simd::store_valid(f * dy, gy_.data() + e, valid);
-        simd::store_valid((f * r2) * (inv * r), q_.data() + e, valid);
+        if (keep_q) simd::store_valid((f * r2) * (inv * r), q_.data() + e, valid);
       }
       if constexpr (kSummation) P.rho[a] = m[a] * w0 + reduce(rho);
     }
@@ -369,8 +370,8 @@ class PairLoop final : public ForceEvaluator {
   PackedArray pack_;    // kRecord doubles a particle (Field), sized once
   PackedArray stress_;  // A's particle terms, kStressRecord a particle (transport velocity only)
   // Each list entry's pair geometry (entry e at [e]; pair_geometry()):
-  // grad_a W_ab = (gx, gy), q = r dW/dr / (r^2 + eta h^2), W_ab (gradient
-  // correction only).
+  // grad_a W_ab = (gx, gy), q = r dW/dr / (r^2 + eta h^2) (explicit viscosity
+  // only), W_ab (gradient correction only).
   PackedArray gx_, gy_, q_, w_;
   KernelGradientCorrection correction_;           // sph.gradient_correction: bonet_lok only
   ImplicitViscosity<Kernel, Wall> implicit_;      // time.viscous: implicit only
