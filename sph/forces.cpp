@@ -119,12 +119,23 @@ class PairLoop final : public ForceEvaluator {
     const double w0 = k_.w(0.0), eps_h2 = eps_h2_;
     const double r2_floor = 1e-12 * prm_.h * prm_.h;
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
+    // A particle farther than support + 2 skin from every periodic edge has
+    // no neighbour across one (each entry was within support + skin at the
+    // list's build, and both ends have since moved under half the skin; the
+    // positions are kept in the box), so its pairs skip the minimum image,
+    // which would subtract an exact zero from each of them.
+    const double margin = grid.support() + 2.0 * grid.skin();
+    auto near_periodic_edge = [&](double xa, double ya) {
+      return (box_.periodic_x && !(xa - box_.x0 >= margin && box_.x1 - xa >= margin)) ||
+             (box_.periodic_y && !(ya - box_.y0 >= margin && box_.y1 - ya >= margin));
+    };
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < P.fluid; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);
       const double xa = x[a], ya = y[a];
+      const bool image = near_periodic_edge(xa, ya);
       Vec rho = 0.0;
       for (int k = 0; k < count; k += kLanes) {
         const int* idx = nb + k;
@@ -132,7 +143,7 @@ class PairLoop final : public ForceEvaluator {
         const int valid = count - k;  // stores masked at the row's end: the entries past it are the next row's
         [[maybe_unused]] const auto [xb, yb, mb, unset] = gather_fields<kRecord, kX>(pack, idx);
         Vec dx = xa - xb, dy = ya - yb;
-        image_.apply(dx, dy);
+        if (image) image_.apply(dx, dy);
         const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
         const Vec r = sqrt(r2);  // W and dW/dr of the same r share their powers
         if (kSummation || keep_w) {

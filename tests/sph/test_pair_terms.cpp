@@ -212,4 +212,24 @@ TEST(MorrisWall, DistancesToAFlatWallAndACircle) {
   EXPECT_DOUBLE_EQ(db, 1.0);
 }
 
+// The pair geometry pass skips the minimum image for particles far from the
+// periodic edges: summation density on a periodic lattice, shifted so that
+// rows sit right at the edges, must be the same for every particle, the
+// edge rows' (whose neighbours lie across an edge) and the interior's alike.
+TEST(PairGeometry, SummationDensityEqualOnAPeriodicLatticeEdgesIncluded) {
+  for (double shift : {0.0, 0.3, 0.999}) {
+    Lattice L;
+    for (int i = 0; i < L.P.size(); ++i) {
+      L.P.x[i] = std::fmod(L.P.x[i] + shift * kDx, L.box.x1);
+      L.P.y[i] = std::fmod(L.P.y[i] + 0.5 * shift * kDx, L.box.y1);
+    }
+    sph::ForceParams prm = params(1.0, 1e-6);
+    prm.density = sph::DensityMethod::Summation;
+    evaluate(L.P, L.box, sph::PressureGradientKind::Asymmetric, prm);
+    const double lo = L.P.rho.minCoeff(), hi = L.P.rho.maxCoeff();
+    EXPECT_LT((hi - lo) / lo, 1e-12) << "shift " << shift;
+    EXPECT_NEAR(lo, kRho0, 1e-2 * kRho0) << "shift " << shift;  // a full support everywhere
+  }
+}
+
 }  // namespace
