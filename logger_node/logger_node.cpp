@@ -10,6 +10,7 @@
 #include <sphlcm/run_info_t.hpp>
 
 #include <cerrno>
+#include <ctime>
 #include <regex>
 
 namespace logger {
@@ -21,8 +22,16 @@ constexpr const char* kSolverNodeName = "solver_node";
 // Messages LCM may queue per subscription while a write stalls (default 30
 // drops silently); ~75 MB of 74 KB state chunks at most.
 constexpr int kQueueCapacity = 1000;
-// How long a stop request still drains what is already queued.
-constexpr auto kDrainTime = std::chrono::milliseconds(250);
+// How long a stop request still drains what is already queued, in the
+// logger's own CPU time: on a busy machine a descheduled logger would
+// otherwise spend the budget waiting and drop what had already arrived.
+constexpr double kDrainCpuSeconds = 0.25;
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Every payload goes through the one checked decode (node/safe_decode.hpp):
 // the generated decode crashes on hostile string lengths.
@@ -233,8 +242,8 @@ void LoggerNode::run() {
   while (spin_once(100)) {
   }
   if (node::stop_requested()) {  // keep what already arrived
-    const auto until = Clock::now() + kDrainTime;
-    while (Clock::now() < until && handle(0) > 0) {
+    const double until = thread_cpu_seconds() + kDrainCpuSeconds;
+    while (thread_cpu_seconds() < until && handle(0) > 0) {
     }
   }
   finish();
