@@ -31,7 +31,7 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
 }
 
 NeighborGrid::NeighborGrid(const Box& bounds, double support, Skin skin)
-    : box_(bounds), image_(bounds), policy_(skin), support_(support) {
+    : box_(bounds), policy_(skin), support_(support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
   max_skin_ = (skin.adaptive ? std::max(skin.max_fraction, skin.fraction) : skin.fraction) * support;
   if (box_.periodic_x) max_skin_ = std::min(max_skin_, box_.lx() / 3.0 - support);
@@ -60,7 +60,9 @@ void NeighborGrid::size_cells() {
                                 std::to_string(3 * support_) + " m)");
   cell_w_ = box_.lx() / nx_;
   cell_h_ = box_.ly() / ny_;
-  // Each cell's 3x3 block, row by row, as runs of consecutive cells.
+  // Each cell's 3x3 block, row by row, as runs of consecutive cells in one
+  // image: a cell reached across a periodic side is shifted by the length.
+  const double lx = box_.lx(), ly = box_.ly();
   runs_.clear();
   run_start_.assign(1, 0);
   for (int cy = 0; cy < ny_; ++cy)
@@ -69,14 +71,18 @@ void NeighborGrid::size_cells() {
       for (int oy = -1; oy <= 1; ++oy)
         for (int ox = -1; ox <= 1; ++ox) {
           int ix = cx + ox, iy = cy + oy;
-          if (box_.periodic_x) ix = (ix + nx_) % nx_;
-          if (box_.periodic_y) iy = (iy + ny_) % ny_;
+          double shift_x = 0.0, shift_y = 0.0;
+          if (box_.periodic_x && ix < 0) ix += nx_, shift_x = lx;
+          if (box_.periodic_x && ix >= nx_) ix -= nx_, shift_x = -lx;
+          if (box_.periodic_y && iy < 0) iy += ny_, shift_y = ly;
+          if (box_.periodic_y && iy >= ny_) iy -= ny_, shift_y = -ly;
           if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) continue;
           const int c = iy * nx_ + ix;
-          if (runs_.size() > first_run && runs_.back().last + 1 == c)
-            runs_.back().last = c;
+          Run* last = runs_.size() > first_run ? &runs_.back() : nullptr;
+          if (last && last->last + 1 == c && last->shift_x == shift_x && last->shift_y == shift_y)
+            last->last = c;
           else
-            runs_.push_back({c, c});
+            runs_.push_back({c, c, shift_x, shift_y});
         }
       run_start_.push_back(static_cast<int>(runs_.size()));
     }
@@ -89,31 +95,32 @@ namespace {
 constexpr int kBlock = 16;
 
 // Writes order[s] for the slots s in [s0, s1) whose positions lie within
-// r2 of (xa, ya) under the minimum image, but slot `self`, to out[n...],
-// and returns the new n. Reads up to kBlock - 1 slots past s1 and writes up
-// to kBlock entries past the new n.
+// r2 of (xa, ya) seen through one periodic image, r_a - r_b = (xa - xs[s] +
+// shift_x, ya - ys[s] + shift_y), but slot `self`, to out[n...], and returns
+// the new n. Shifted = false: both shifts are zero (the run does not cross a
+// periodic side; most runs), and the adds are skipped. Adding +-L after the
+// difference is what the minimum image d - L nearbyint(d / L) computes for
+// these cells, to the last bit. Reads up to kBlock - 1 slots past s1 and
+// writes up to kBlock entries past the new n.
+template <bool Shifted>
 [[gnu::always_inline]] inline size_t append_within(const double* xs, const double* ys, const int* order,
-                                                   int s0, int s1, double xa, double ya,
-                                                   const PeriodicImage& image, double r2, int self,
-                                                   int* out, size_t n) {
+                                                   int s0, int s1, double xa, double ya, double shift_x,
+                                                   double shift_y, double r2, int self, int* out,
+                                                   size_t n) {
 #ifdef __AVX512F__
   // Sixteen candidates at a time: the distance test gives a mask, and a
   // compress packs the accepted indices into one store.
   const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
-  const __m512d vlx = _mm512_set1_pd(image.lx), vix = _mm512_set1_pd(image.inv_lx);
-  const __m512d vly = _mm512_set1_pd(image.ly), viy = _mm512_set1_pd(image.inv_ly);
+  const __m512d vsx = _mm512_set1_pd(shift_x), vsy = _mm512_set1_pd(shift_y);
   const __m512d vr2 = _mm512_set1_pd(r2);
-  // PeriodicImage::apply: d - L nearbyint(d / L), lane by lane.
-  const auto image_of = [](__m512d d, __m512d l, __m512d inv) {
-    const __m512d k = _mm512_maskz_roundscale_pd(0xff, _mm512_mul_pd(d, inv),
-                                                 _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-    return _mm512_sub_pd(d, _mm512_mul_pd(l, k));
+  const auto diff = [](__m512d a, const double* b, __m512d shift) {
+    const __m512d d = _mm512_sub_pd(a, _mm512_loadu_pd(b));
+    if constexpr (Shifted) return _mm512_add_pd(d, shift);
+    return d;
   };
   for (int s = s0; s < s1; s += kBlock) {
-    const __m512d dx0 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s)), vlx, vix);
-    const __m512d dx1 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s + 8)), vlx, vix);
-    const __m512d dy0 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s)), vly, viy);
-    const __m512d dy1 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s + 8)), vly, viy);
+    const __m512d dx0 = diff(vxa, xs + s, vsx), dx1 = diff(vxa, xs + s + 8, vsx);
+    const __m512d dy0 = diff(vya, ys + s, vsy), dy1 = diff(vya, ys + s + 8, vsy);
     const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
     const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
     unsigned keep = k0 | static_cast<unsigned>(k1) << 8;
@@ -128,12 +135,24 @@ constexpr int kBlock = 16;
   // only for accepted ones (about a third), which a branch would mispredict.
   for (int s = s0; s < s1; ++s) {
     double dx = xa - xs[s], dy = ya - ys[s];
-    image.apply(dx, dy);
+    if constexpr (Shifted) {
+      dx += shift_x;
+      dy += shift_y;
+    }
     out[n] = order[s];
     n += (dx * dx + dy * dy < r2) & (s != self);
   }
 #endif
   return n;
+}
+
+// One run's slots [s0, s1) through append_within, shifted only if need be.
+[[gnu::always_inline]] inline size_t append_run(const double* xs, const double* ys, const int* order,
+                                                int s0, int s1, double xa, double ya, double shift_x,
+                                                double shift_y, double r2, int self, int* out, size_t n) {
+  if (shift_x == 0.0 && shift_y == 0.0)
+    return append_within<false>(xs, ys, order, s0, s1, xa, ya, 0.0, 0.0, r2, self, out, n);
+  return append_within<true>(xs, ys, order, s0, s1, xa, ya, shift_x, shift_y, r2, self, out, n);
 }
 
 }  // namespace
@@ -258,10 +277,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     int* count = histogram_.data() + static_cast<size_t>(t) * keys;
+    bool moved = false;  // a particle of the block outside the box along a periodic side
     for (int i = lo; i < hi; ++i) {
-      x_built_[i] = x[i];
-      y_built_[i] = y[i];
-      key_of_[i] = cell_index(x[i], y[i]) + (i >= fluid ? cells : 0);
+      double xi = x_built_[i] = x[i], yi = y_built_[i] = y[i];
+      key_of_[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
+      moved |= (xi != x[i]) | (yi != y[i]);
     }
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
@@ -288,6 +308,9 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       x_sorted_[s] = x[i];
       y_sorted_[s] = y[i];
     }
+    // The sorted positions in their cells' images (the runs' shifts assume them).
+    if (moved)
+      for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
 #pragma omp barrier
 
     // Rows of the block into this thread's buffer: the fluid part over the
@@ -309,13 +332,13 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       const Run* r0 = runs_.data() + run_start_[cell];
       const Run* r1 = runs_.data() + run_start_[cell + 1];
       for (const Run* r = r0; r != r1; ++r)
-        used = append_within(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, image_, r2,
-                             self, out, used);
+        used = append_run(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, r->shift_x,
+                          r->shift_y, r2, self, out, used);
       list_split_[a] = used;  // block-local for now
       if (a < fluid)
         for (const Run* r = r0; r != r1; ++r)
-          used = append_within(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa,
-                               ya, image_, r2, -1, out, used);
+          used = append_run(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa, ya,
+                            r->shift_x, r->shift_y, r2, -1, out, used);
       list_start_[a + 1] = used;
     }
     scratch.used = used;

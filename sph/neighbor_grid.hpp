@@ -150,16 +150,7 @@ class NeighborGrid {
   size_t bytes() const;
 
   // The cell holding (x, y): cy * cells_x() + cx, the binning build() uses.
-  int cell_index(double x, double y) const {
-    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
-    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
-    // Positions are kept in the box: the modulo (a division) is rarely needed.
-    if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
-    if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
-    cx = std::clamp(cx, 0, nx_ - 1);
-    cy = std::clamp(cy, 0, ny_ - 1);
-    return cy * nx_ + cx;
-  }
+  int cell_index(double x, double y) const { return cell_of(x, y); }
   int cell_count() const { return nx_ * ny_; }
 
   double support() const { return support_; }
@@ -169,10 +160,14 @@ class NeighborGrid {
   int cells_y() const { return ny_; }
 
  private:
-  // Consecutive cells [first, last] of one cell's 3x3 block: their
-  // particles sit in consecutive slots of the sorted order.
+  // Consecutive cells [first, last] of one cell's 3x3 block, all seen
+  // through one periodic image: their particles sit in consecutive slots of
+  // the sorted order, and r_a - r_b is (x_a - x_b + shift_x, y_a - y_b +
+  // shift_y), the shift 0 or a box length (nonzero only for cells reached
+  // across a periodic side).
   struct Run {
     int first, last;
+    double shift_x, shift_y;
   };
   using IntList = std::vector<int, AlignedAllocator<int>>;
   struct ThreadScratch {
@@ -181,7 +176,6 @@ class NeighborGrid {
   };
 
   Box box_;
-  PeriodicImage image_;
   Skin policy_;
   double support_, skin_, max_skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
@@ -208,6 +202,27 @@ class NeighborGrid {
   IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
+  // The cell holding (x, y), a position along a periodic side outside the
+  // box (or on its upper edge) belonging to the cell the box length(s) bring
+  // it to; (x, y) is moved by those lengths, into the image its cell's runs
+  // assume. Positions are kept in the box: the division is rarely needed.
+  int cell_of(double& x, double& y) const {
+    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
+    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
+    if (box_.periodic_x && (cx < 0 || cx >= nx_)) {
+      const int k = cx >= 0 ? cx / nx_ : -((nx_ - 1 - cx) / nx_);  // floor(cx / nx_)
+      cx -= k * nx_;
+      x -= k * box_.lx();
+    }
+    if (box_.periodic_y && (cy < 0 || cy >= ny_)) {
+      const int k = cy >= 0 ? cy / ny_ : -((ny_ - 1 - cy) / ny_);
+      cy -= k * ny_;
+      y -= k * box_.ly();
+    }
+    cx = std::clamp(cx, 0, nx_ - 1);
+    cy = std::clamp(cy, 0, ny_ - 1);
+    return cy * nx_ + cx;
+  }
   // Cells (and their blocks' runs) no smaller than the list radius, support + skin.
   void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].

@@ -194,6 +194,65 @@ TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicX) { check_rows(tr
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicXY) { check_rows(true, true); }
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountClosedBox) { check_rows(false, false); }
 
+// Particles on the box's edges and corners, and just inside them, in boxes
+// from the smallest a periodic side allows (three cells) up: every row holds
+// exactly the pairs within the list radius under the minimum image (brute
+// force), each once, in the reference's order.
+void check_edges(bool periodic_x, bool periodic_y, double lx, double ly) {
+  sph::Box box;
+  box.x0 = -0.7; box.x1 = box.x0 + lx; box.y0 = 0.3; box.y1 = box.y0 + ly;
+  box.periodic_x = periodic_x;
+  box.periodic_y = periodic_y;
+  const double support = 0.3;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1), u(0, 1);
+  std::vector<double> xs, ys;
+  const double below_x1 = std::nextafter(box.x1, box.x0), below_y1 = std::nextafter(box.y1, box.y0);
+  for (double ex : {box.x0, std::nextafter(box.x0, box.x1), below_x1})
+    for (double ey : {box.y0, std::nextafter(box.y0, box.y1), below_y1}) {
+      xs.push_back(ex); ys.push_back(ey);  // the corners
+    }
+  for (int i = 0; i < 40; ++i) {  // along the edges
+    xs.push_back(i % 2 ? box.x0 : below_x1); ys.push_back(uy(rng));
+    xs.push_back(ux(rng)); ys.push_back(i % 2 ? box.y0 : below_y1);
+  }
+  for (int i = 0; i < 20; ++i) {  // a cell width from the edges: the cell bounds
+    xs.push_back(box.x0 + (i % 4) * lx / 3.0 * (1 - 1e-15)); ys.push_back(uy(rng));
+  }
+  while (xs.size() < 500) { xs.push_back(ux(rng)); ys.push_back(uy(rng)); }
+  const int n = static_cast<int>(xs.size()), fluid = n - 60;
+  Eigen::ArrayXd x = Eigen::Map<Eigen::ArrayXd>(xs.data(), n), y = Eigen::Map<Eigen::ArrayXd>(ys.data(), n);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    sph::NeighborGrid grid(box, support);
+    grid.build(x, y, fluid);
+    const double radius = grid.support() + grid.skin();
+    Pairs listed, expected;
+    for (int a = 0; a < n; ++a) {
+      const auto r = grid.row(a);
+      for (const int* k = r.begin; k != r.end; ++k) EXPECT_TRUE(listed.insert({a, *k}).second) << a << " " << *k;
+    }
+    for (const auto& [a, b] : brute_force(box, x, y, radius))
+      if (a < fluid || b < fluid) expected.insert({a, b});
+    EXPECT_EQ(listed, expected) << threads << " threads";
+    std::vector<int> splits;
+    const auto rows = reference_rows(box, grid, x, y, fluid, splits);
+    for (int a = 0; a < n; ++a) {
+      const auto r = grid.row(a);
+      ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads";
+      ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
+    }
+    EXPECT_GT(listed.size(), 10u * n);
+  }
+  omp_set_num_threads(1);
+}
+
+// Three supports (+ skin) per periodic side, the fewest allowed, and more.
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSmallestPeriodicBox) { check_edges(true, true, 0.99, 1.0); }
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicXY) { check_edges(true, true, 2.3, 1.7); }
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicX) { check_edges(true, false, 1.3, 1.1); }
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceClosedBox) { check_edges(false, false, 1.3, 1.1); }
+
 // The adaptive skin: larger when particles move further per update() call,
 // within its bounds, and the lists stay complete throughout.
 TEST(NeighborGrid, AdaptiveSkinFollowsTheDisplacementPerCall) {
