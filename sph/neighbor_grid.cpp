@@ -94,40 +94,54 @@ namespace {
 // Slots past the last one that the list loops may read (whole blocks of 16).
 constexpr int kBlock = 16;
 
-// Writes order[s] for the slots s in [s0, s1) whose positions lie within
-// r2 of (xa, ya) seen through one periodic image, r_a - r_b = (xa - xs[s] +
-// shift_x, ya - ys[s] + shift_y), but slot `self`, to out[n...], and returns
-// the new n. Shifted = false: both shifts are zero (the run does not cross a
-// periodic side; most runs), and the adds are skipped. Adding +-L after the
-// difference is what the minimum image d - L nearbyint(d / L) computes for
-// these cells, to the last bit. Reads up to kBlock - 1 slots past s1 and
-// writes up to kBlock entries past the new n.
+// Copies n >= 1 elements from `from` to `to` in whole 64-byte vectors: reads
+// and writes up to 64 bytes past the n-th (both must be readable or
+// writable there).
+template <class T>
+[[gnu::always_inline]] inline void copy_overrun(const T* from, T* to, int n) {
+  constexpr int kPer = 64 / sizeof(T);
+#ifdef __AVX512F__
+  for (int i = 0; i < n; i += kPer)
+    _mm512_storeu_si512(to + i, _mm512_loadu_si512(from + i));
+#else
+  std::copy(from, from + (n + kPer - 1) / kPer * kPer, to);
+#endif
+}
+
+// Writes idx[s] for the candidates s in [s0, s1) whose positions lie
+// within r2 of (xa, ya), r_a - r_b = (xa - x[s] + shift_x[s], ya - y[s] +
+// shift_y[s]), but particle `self`, to out[n...], and returns the new n.
+// Shifted = false: all shifts are zero (no cell of the block lies across a
+// periodic side; most cells), and the adds are skipped. Adding +-L after
+// the difference is what the minimum image d - L nearbyint(d / L) computes
+// for these cells, to the last bit. Reads up to kBlock - 1 candidates past
+// s1 and writes up to kBlock entries past the new n.
 template <bool Shifted>
-[[gnu::always_inline]] inline size_t append_within(const double* xs, const double* ys, const int* order,
-                                                   int s0, int s1, double xa, double ya, double shift_x,
-                                                   double shift_y, double r2, int self, int* out,
+[[gnu::always_inline]] inline size_t append_within(const NeighborGrid::Candidates& c, int s0, int s1,
+                                                   double xa, double ya, double r2, int self, int* out,
                                                    size_t n) {
+  const double *xs = c.x.data(), *ys = c.y.data(), *sx = c.shift_x.data(), *sy = c.shift_y.data();
+  const int* idx = c.index.data();
 #ifdef __AVX512F__
   // Sixteen candidates at a time: the distance test gives a mask, and a
   // compress packs the accepted indices into one store.
   const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
-  const __m512d vsx = _mm512_set1_pd(shift_x), vsy = _mm512_set1_pd(shift_y);
   const __m512d vr2 = _mm512_set1_pd(r2);
-  const auto diff = [](__m512d a, const double* b, __m512d shift) {
+  const __m512i vself = _mm512_set1_epi32(self);
+  const auto diff = [](__m512d a, const double* b, const double* shift) {
     const __m512d d = _mm512_sub_pd(a, _mm512_loadu_pd(b));
-    if constexpr (Shifted) return _mm512_add_pd(d, shift);
+    if constexpr (Shifted) return _mm512_add_pd(d, _mm512_loadu_pd(shift));
     return d;
   };
   for (int s = s0; s < s1; s += kBlock) {
-    const __m512d dx0 = diff(vxa, xs + s, vsx), dx1 = diff(vxa, xs + s + 8, vsx);
-    const __m512d dy0 = diff(vya, ys + s, vsy), dy1 = diff(vya, ys + s + 8, vsy);
+    const __m512d dx0 = diff(vxa, xs + s, sx + s), dx1 = diff(vxa, xs + s + 8, sx + s + 8);
+    const __m512d dy0 = diff(vya, ys + s, sy + s), dy1 = diff(vya, ys + s + 8, sy + s + 8);
     const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
     const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
-    unsigned keep = k0 | static_cast<unsigned>(k1) << 8;
+    const __m512i id = _mm512_loadu_si512(idx + s);
+    unsigned keep = (k0 | static_cast<unsigned>(k1) << 8) & _mm512_cmpneq_epi32_mask(id, vself);
     if (s1 - s < kBlock) keep &= (1u << (s1 - s)) - 1;
-    if (static_cast<unsigned>(self - s) < static_cast<unsigned>(kBlock)) keep &= ~(1u << (self - s));
-    const __m512i idx = _mm512_loadu_si512(order + s);
-    _mm512_storeu_si512(out + n, _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), idx));
+    _mm512_storeu_si512(out + n, _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), id));
     n += static_cast<size_t>(__builtin_popcount(keep));
   }
 #else
@@ -136,40 +150,71 @@ template <bool Shifted>
   for (int s = s0; s < s1; ++s) {
     double dx = xa - xs[s], dy = ya - ys[s];
     if constexpr (Shifted) {
-      dx += shift_x;
-      dy += shift_y;
+      dx += sx[s];
+      dy += sy[s];
     }
-    out[n] = order[s];
-    n += (dx * dx + dy * dy < r2) & (s != self);
+    out[n] = idx[s];
+    n += (dx * dx + dy * dy < r2) & (idx[s] != self);
   }
 #endif
   return n;
 }
 
-// One run's slots [s0, s1) through append_within, shifted only if need be.
-[[gnu::always_inline]] inline size_t append_run(const double* xs, const double* ys, const int* order,
-                                                int s0, int s1, double xa, double ya, double shift_x,
-                                                double shift_y, double r2, int self, int* out, size_t n) {
-  if (shift_x == 0.0 && shift_y == 0.0)
-    return append_within<false>(xs, ys, order, s0, s1, xa, ya, 0.0, 0.0, r2, self, out, n);
-  return append_within<true>(xs, ys, order, s0, s1, xa, ya, shift_x, shift_y, r2, self, out, n);
-}
-
 }  // namespace
 
-int NeighborGrid::candidates(int c) const {
+void NeighborGrid::gather(int cell, Candidates& c) const {
   const int cells = cell_count();
+  const Run* r0 = runs_.data() + run_start_[cell];
+  const Run* r1 = runs_.data() + run_start_[cell + 1];
   int total = 0;
-  for (int r = run_start_[c]; r < run_start_[c + 1]; ++r) {
-    const Run& run = runs_[r];
-    total += start_[run.last + 1] - start_[run.first] + start_[cells + run.last + 1] - start_[cells + run.first];
+  bool shifted = false;
+  for (const Run* r = r0; r != r1; ++r) {
+    total += start_[r->last + 1] - start_[r->first] + start_[cells + r->last + 1] - start_[cells + r->first];
+    shifted |= r->shift_x != 0.0 || r->shift_y != 0.0;
   }
-  return total;
+  const size_t size = static_cast<size_t>(total) + kBlock;
+  if (c.index.size() < size) {  // grows only: no allocation once sizes settle
+    const size_t grown = size * 9 / 8 + 64;
+    for (auto* v : {&c.x, &c.y, &c.shift_x, &c.shift_y}) v->resize(grown);
+    c.index.resize(grown);
+  }
+  // Whole vectors at a time: the copies may run up to a vector past a run's
+  // end (the sources and c hold kBlock readable slots past their ends), the
+  // next run overwriting the excess.
+  int m = 0;
+  for (const int part : {0, cells}) {
+    for (const Run* r = r0; r != r1; ++r) {
+      const int s0 = start_[part + r->first], len = start_[part + r->last + 1] - s0;
+      if (len == 0) continue;
+      copy_overrun(x_sorted_.data() + s0, c.x.data() + m, len);
+      copy_overrun(y_sorted_.data() + s0, c.y.data() + m, len);
+      copy_overrun(order_.data() + s0, c.index.data() + m, len);
+      if (shifted) {
+        std::fill(c.shift_x.data() + m, c.shift_x.data() + m + len, r->shift_x);
+        std::fill(c.shift_y.data() + m, c.shift_y.data() + m + len, r->shift_y);
+      }
+      m += len;
+    }
+    if (part == 0) c.fluid_end = m;
+  }
+  // kBlock readable candidates past the last (zeros, masked by the loops).
+  std::fill(c.x.data() + m, c.x.data() + m + kBlock, 0.0);
+  std::fill(c.y.data() + m, c.y.data() + m + kBlock, 0.0);
+  std::fill(c.shift_x.data() + m, c.shift_x.data() + m + kBlock, 0.0);
+  std::fill(c.shift_y.data() + m, c.shift_y.data() + m + kBlock, 0.0);
+  std::fill(c.index.data() + m, c.index.data() + m + kBlock, 0);
+  c.end = m;
+  c.cell = cell;
+  c.shifted = shifted;
 }
 
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
-  for (const auto& t : thread_lists_) scratch += t.list.capacity() * sizeof(int);
+  for (const auto& t : thread_lists_) {
+    const Candidates& c = t.candidates;
+    scratch += (t.list.capacity() + c.index.capacity()) * sizeof(int) +
+               (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
+  }
   return scratch + list_.capacity() * sizeof(int) +
          (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
          (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
@@ -298,8 +343,6 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
         }
       }
       start_[keys] = slot;
-      max_candidates_ = 0;
-      for (int c = 0; c < cells; ++c) max_candidates_ = std::max(max_candidates_, candidates(c));
     }
     for (int i = lo; i < hi; ++i) {
       const int s = count[key_of_[i]]++;
@@ -314,31 +357,35 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
 #pragma omp barrier
 
     // Rows of the block into this thread's buffer: the fluid part over the
-    // runs' fluid slots, then (fluid particles only) the boundary part.
+    // block's fluid slots, then (fluid particles only) its boundary slots,
+    // both gathered into one contiguous candidate array per cell, reused
+    // while consecutive particles share a cell.
     ThreadScratch& scratch = thread_lists_[t];
+    Candidates& cand = scratch.candidates;
+    cand.cell = -1;  // positions changed since the last build
     const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
-    const int* order = order_.data();
     const double r2 = support2_;
-    const size_t room = static_cast<size_t>(max_candidates_) + kBlock;  // one row's most writes
-    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + room;
+    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
     if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
     for (int a = lo; a < hi; ++a) {
+      const int key = key_of_[a], cell = key < cells ? key : key - cells;
+      if (cell != cand.cell) gather(cell, cand);
+      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // this row's most writes
       if (used + room > scratch.list.size()) scratch.list.resize((used + room) * 9 / 8 + 1024);
       int* out = scratch.list.data();
       const int self = slot_of_[a];
-      const int key = key_of_[a], cell = key < cells ? key : key - cells;
       const double xa = xs[self], ya = ys[self];
-      const Run* r0 = runs_.data() + run_start_[cell];
-      const Run* r1 = runs_.data() + run_start_[cell + 1];
-      for (const Run* r = r0; r != r1; ++r)
-        used = append_run(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, r->shift_x,
-                          r->shift_y, r2, self, out, used);
-      list_split_[a] = used;  // block-local for now
-      if (a < fluid)
-        for (const Run* r = r0; r != r1; ++r)
-          used = append_run(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa, ya,
-                            r->shift_x, r->shift_y, r2, -1, out, used);
+      const int b1 = a < fluid ? cand.end : cand.fluid_end;  // boundary rows: fluid neighbours only
+      if (cand.shifted) {
+        used = append_within<true>(cand, 0, cand.fluid_end, xa, ya, r2, a, out, used);
+        list_split_[a] = used;  // block-local for now
+        used = append_within<true>(cand, cand.fluid_end, b1, xa, ya, r2, -1, out, used);
+      } else {
+        used = append_within<false>(cand, 0, cand.fluid_end, xa, ya, r2, a, out, used);
+        list_split_[a] = used;
+        used = append_within<false>(cand, cand.fluid_end, b1, xa, ya, r2, -1, out, used);
+      }
       list_start_[a + 1] = used;
     }
     scratch.used = used;

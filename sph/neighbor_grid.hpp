@@ -170,9 +170,26 @@ class NeighborGrid {
     double shift_x, shift_y;
   };
   using IntList = std::vector<int, AlignedAllocator<int>>;
+  using DoubleList = std::vector<double, AlignedAllocator<double>>;
+
+ public:
+  // One cell's candidates: the particles of its block's cells, run by run
+  // (the rows' order), fluid ones [0, fluid_end), then boundary ones
+  // [fluid_end, end), with their positions (in the cell's sorted image) and
+  // the periodic shifts r_a - r_b adds (all zero unless `shifted`).
+  struct Candidates {
+    DoubleList x, y, shift_x, shift_y;
+    IntList index;
+    int fluid_end = 0, end = 0;
+    int cell = -1;  // the cell gathered, -1: none
+    bool shifted = false;
+  };
+
+ private:
   struct ThreadScratch {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
+    Candidates candidates;
   };
 
   Box box_;
@@ -193,7 +210,6 @@ class NeighborGrid {
   std::vector<int> histogram_; // per thread and key: count, then first slot
   std::vector<int> order_;     // particle indices sorted by key (stable)
   std::vector<int> slot_of_;   // inverse of order_
-  int max_candidates_ = 0;     // most slots any cell's block covers, at the last build
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
@@ -227,8 +243,8 @@ class NeighborGrid {
   void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].
   double adapted_skin(double d) const;
-  // The slots cell c's block covers, fluid and boundary.
-  int candidates(int c) const;
+  // Cell `cell`'s candidates from the sorted order into c.
+  void gather(int cell, Candidates& c) const;
 };
 
 }  // namespace sph
