@@ -108,56 +108,93 @@ template <class T>
 #endif
 }
 
-// Writes idx[s] for the candidates s in [s0, s1) whose positions lie
-// within r2 of (xa, ya), r_a - r_b = (xa - x[s] + shift_x[s], ya - y[s] +
-// shift_y[s]), but particle `self`, to out[n...], and returns the new n.
-// Shifted = false: all shifts are zero (no cell of the block lies across a
-// periodic side; most cells), and the adds are skipped. Adding +-L after
-// the difference is what the minimum image d - L nearbyint(d / L) computes
-// for these cells, to the last bit. Reads up to kBlock - 1 candidates past
-// s1 and writes up to kBlock entries past the new n.
-template <bool Shifted>
-[[gnu::always_inline]] inline size_t append_within(const NeighborGrid::Candidates& c, int s0, int s1,
-                                                   double xa, double ya, double r2, int self, int* out,
-                                                   size_t n) {
+// For each of K particles k: writes idx[s] for the candidates s in [s0, s1)
+// whose positions lie within r2 of (xa[k], ya[k]), r_a - r_b = (xa - x[s] +
+// shift_x[s], ya - y[s] + shift_y[s]), but particle self[k], to
+// out[k][n[k]...], advancing n[k]. K > 1: particles of one cell share the
+// candidates' loads and the loop. Shifted = false: all shifts are zero (no
+// cell of the block lies across a periodic side; most cells), and the adds
+// are skipped. Adding +-L after the difference is what the minimum image
+// d - L nearbyint(d / L) computes for these cells, to the last bit. Reads up
+// to kBlock - 1 candidates past s1 and writes up to kBlock entries past each
+// new n[k].
+template <bool Shifted, int K>
+[[gnu::always_inline]] inline void append_within(const NeighborGrid::Candidates& c, int s0, int s1,
+                                                 const double* xa, const double* ya, double r2,
+                                                 const int* self, int* const* out, size_t* n) {
   const double *xs = c.x.data(), *ys = c.y.data(), *sx = c.shift_x.data(), *sy = c.shift_y.data();
   const int* idx = c.index.data();
 #ifdef __AVX512F__
   // Sixteen candidates at a time: the distance test gives a mask, and a
   // compress packs the accepted indices into one store.
-  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
+  __m512d vxa[K], vya[K];
+  __m512i vself[K];
+  for (int k = 0; k < K; ++k) {
+    vxa[k] = _mm512_set1_pd(xa[k]);
+    vya[k] = _mm512_set1_pd(ya[k]);
+    vself[k] = _mm512_set1_epi32(self[k]);
+  }
   const __m512d vr2 = _mm512_set1_pd(r2);
-  const __m512i vself = _mm512_set1_epi32(self);
-  const auto diff = [](__m512d a, const double* b, const double* shift) {
-    const __m512d d = _mm512_sub_pd(a, _mm512_loadu_pd(b));
-    if constexpr (Shifted) return _mm512_add_pd(d, _mm512_loadu_pd(shift));
-    return d;
-  };
   for (int s = s0; s < s1; s += kBlock) {
-    const __m512d dx0 = diff(vxa, xs + s, sx + s), dx1 = diff(vxa, xs + s + 8, sx + s + 8);
-    const __m512d dy0 = diff(vya, ys + s, sy + s), dy1 = diff(vya, ys + s + 8, sy + s + 8);
-    const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
-    const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
+    const __m512d x0 = _mm512_loadu_pd(xs + s), x1 = _mm512_loadu_pd(xs + s + 8);
+    const __m512d y0 = _mm512_loadu_pd(ys + s), y1 = _mm512_loadu_pd(ys + s + 8);
+    __m512d sx0 = _mm512_setzero_pd(), sx1 = sx0, sy0 = sx0, sy1 = sx0;
+    if constexpr (Shifted) {
+      sx0 = _mm512_loadu_pd(sx + s), sx1 = _mm512_loadu_pd(sx + s + 8);
+      sy0 = _mm512_loadu_pd(sy + s), sy1 = _mm512_loadu_pd(sy + s + 8);
+    }
     const __m512i id = _mm512_loadu_si512(idx + s);
-    unsigned keep = (k0 | static_cast<unsigned>(k1) << 8) & _mm512_cmpneq_epi32_mask(id, vself);
-    if (s1 - s < kBlock) keep &= (1u << (s1 - s)) - 1;
-    _mm512_storeu_si512(out + n, _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), id));
-    n += static_cast<size_t>(__builtin_popcount(keep));
+    const unsigned tail = s1 - s < kBlock ? (1u << (s1 - s)) - 1 : 0xffffu;
+    for (int k = 0; k < K; ++k) {
+      __m512d dx0 = _mm512_sub_pd(vxa[k], x0), dx1 = _mm512_sub_pd(vxa[k], x1);
+      __m512d dy0 = _mm512_sub_pd(vya[k], y0), dy1 = _mm512_sub_pd(vya[k], y1);
+      if constexpr (Shifted) {
+        dx0 = _mm512_add_pd(dx0, sx0), dx1 = _mm512_add_pd(dx1, sx1);
+        dy0 = _mm512_add_pd(dy0, sy0), dy1 = _mm512_add_pd(dy1, sy1);
+      }
+      const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
+      const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
+      const unsigned keep = (k0 | static_cast<unsigned>(k1) << 8) & _mm512_cmpneq_epi32_mask(id, vself[k]) & tail;
+      _mm512_storeu_si512(out[k] + n[k], _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), id));
+      n[k] += static_cast<size_t>(__builtin_popcount(keep));
+    }
   }
 #else
   // Branch-free appends: every candidate is written, and the end advances
   // only for accepted ones (about a third), which a branch would mispredict.
-  for (int s = s0; s < s1; ++s) {
-    double dx = xa - xs[s], dy = ya - ys[s];
-    if constexpr (Shifted) {
-      dx += sx[s];
-      dy += sy[s];
+  for (int s = s0; s < s1; ++s)
+    for (int k = 0; k < K; ++k) {
+      double dx = xa[k] - xs[s], dy = ya[k] - ys[s];
+      if constexpr (Shifted) {
+        dx += sx[s];
+        dy += sy[s];
+      }
+      out[k][n[k]] = idx[s];
+      n[k] += (dx * dx + dy * dy < r2) & (idx[s] != self[k]);
     }
-    out[n] = idx[s];
-    n += (dx * dx + dy * dy < r2) & (idx[s] != self);
-  }
 #endif
-  return n;
+}
+
+// The rows of K particles a0, a0 + 1, ... of one cell, all fluid or all
+// boundary, from the candidates: each row's fluid part, then (fluid only)
+// its boundary part. The first row goes to out[0][n[0]...], the others to
+// out[k][0...]; returns each row's split (fluid part's end) in split[k] and
+// end in n[k].
+template <bool Shifted, int K>
+[[gnu::always_inline]] inline void rows_of(const NeighborGrid::Candidates& c, int a0, bool fluid,
+                                           const double* xs, const double* ys, const int* slot, double r2,
+                                           int* const* out, size_t* n, size_t* split) {
+  double xa[K], ya[K];
+  int self[K], none[K];
+  for (int k = 0; k < K; ++k) {
+    xa[k] = xs[slot[a0 + k]];
+    ya[k] = ys[slot[a0 + k]];
+    self[k] = a0 + k;
+    none[k] = -1;
+  }
+  append_within<Shifted, K>(c, 0, c.fluid_end, xa, ya, r2, self, out, n);
+  for (int k = 0; k < K; ++k) split[k] = n[k];
+  if (fluid) append_within<Shifted, K>(c, c.fluid_end, c.end, xa, ya, r2, none, out, n);
 }
 
 }  // namespace
@@ -368,25 +405,37 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
     if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
-    for (int a = lo; a < hi; ++a) {
+    for (int a = lo; a < hi;) {
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
       if (cell != cand.cell) gather(cell, cand);
-      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // this row's most writes
-      if (used + room > scratch.list.size()) scratch.list.resize((used + room) * 9 / 8 + 1024);
-      int* out = scratch.list.data();
-      const int self = slot_of_[a];
-      const double xa = xs[self], ya = ys[self];
-      const int b1 = a < fluid ? cand.end : cand.fluid_end;  // boundary rows: fluid neighbours only
-      if (cand.shifted) {
-        used = append_within<true>(cand, 0, cand.fluid_end, xa, ya, r2, a, out, used);
-        list_split_[a] = used;  // block-local for now
-        used = append_within<true>(cand, cand.fluid_end, b1, xa, ya, r2, -1, out, used);
+      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
+      if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
+      if (scratch.spare.size() < room) scratch.spare.resize(room * 9 / 8 + 64);
+      // Two rows at once when the next particle shares the cell and kind:
+      // the second row into `spare`, then after the first.
+      const bool pair = a + 1 < hi && key_of_[a + 1] == key;
+      int* out[2] = {scratch.list.data(), scratch.spare.data()};
+      size_t ends[2] = {used, 0}, splits[2];
+      const bool is_fluid = a < fluid;
+      if (pair) {
+        if (cand.shifted)
+          rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
       } else {
-        used = append_within<false>(cand, 0, cand.fluid_end, xa, ya, r2, a, out, used);
-        list_split_[a] = used;
-        used = append_within<false>(cand, cand.fluid_end, b1, xa, ya, r2, -1, out, used);
+        if (cand.shifted)
+          rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
       }
-      list_start_[a + 1] = used;
+      list_split_[a] = splits[0];  // block-local for now
+      list_start_[a + 1] = used = ends[0];
+      if (pair) {
+        if (ends[1] > 0) copy_overrun(out[1], out[0] + used, static_cast<int>(ends[1]));
+        list_split_[a + 1] = used + splits[1];
+        list_start_[a + 2] = used += ends[1];
+      }
+      a += pair ? 2 : 1;
     }
     scratch.used = used;
 #pragma omp barrier

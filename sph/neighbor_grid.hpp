@@ -190,6 +190,7 @@ class NeighborGrid {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
     Candidates candidates;
+    IntList spare;    // a second row built beside the first
   };
 
   Box box_;
