@@ -152,9 +152,11 @@ template <bool Shifted, int K>
         dx0 = _mm512_add_pd(dx0, sx0), dx1 = _mm512_add_pd(dx1, sx1);
         dy0 = _mm512_add_pd(dy0, sy0), dy1 = _mm512_add_pd(dy1, sy1);
       }
-      const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
-      const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
-      const unsigned keep = (k0 | static_cast<unsigned>(k1) << 8) & _mm512_cmpneq_epi32_mask(id, vself[k]) & tail;
+      const auto within = [vr2](__m512d dx, __m512d dy) {
+        return _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)), vr2, _CMP_LT_OQ);
+      };
+      const unsigned near = within(dx0, dy0) | static_cast<unsigned>(within(dx1, dy1)) << 8;
+      const unsigned keep = near & _mm512_cmpneq_epi32_mask(id, vself[k]) & tail;
       _mm512_storeu_si512(out[k] + n[k], _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), id));
       n[k] += static_cast<size_t>(__builtin_popcount(keep));
     }
@@ -317,6 +319,57 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
   build(x, y, fluid);
 }
 
+bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, int fluid) {
+  const int cells = cell_count();
+  bool moved = false;
+  // The cell of particles [i, i + count), cell_of() one by one.
+  const auto scalar = [&](int i, int count) {
+    for (int e = i + count; i < e; ++i) {
+      double xi = x_built_[i] = x[i], yi = y_built_[i] = y[i];
+      key_of_[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
+      moved |= (xi != x[i]) | (yi != y[i]);
+    }
+  };
+  int i = lo;
+#ifdef __AVX512F__
+  // Eight at a time, the same divisions and floors as cell_of(); a block
+  // with a particle outside the box along a periodic side (rare) goes
+  // through cell_of().
+  const __m512d x0 = _mm512_set1_pd(box_.x0), y0 = _mm512_set1_pd(box_.y0);
+  const __m512d w = _mm512_set1_pd(cell_w_), h = _mm512_set1_pd(cell_h_);
+  const __m256i zero = _mm256_setzero_si256(), nx = _mm256_set1_epi32(nx_), ny = _mm256_set1_epi32(ny_);
+  const __m256i last_x = _mm256_set1_epi32(nx_ - 1), last_y = _mm256_set1_epi32(ny_ - 1);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), boundary = _mm256_set1_epi32(cells);
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  for (; i + 8 <= hi; i += 8) {
+    const __m512d vx = _mm512_loadu_pd(x + i), vy = _mm512_loadu_pd(y + i);
+    _mm512_storeu_pd(x_built_.data() + i, vx);
+    _mm512_storeu_pd(y_built_.data() + i, vy);
+    // (maskz forms: GCC 12 warns about the plain ones' undefined sources.)
+    const auto cell = [](__m512d v, __m512d origin, __m512d width) {
+      const __m512d u = _mm512_div_pd(_mm512_sub_pd(v, origin), width);
+      return _mm512_maskz_cvttpd_epi32(0xff, _mm512_maskz_roundscale_pd(0xff, u, kFloor));
+    };
+    const __m256i cx = cell(vx, x0, w), cy = cell(vy, y0, h);
+    const __mmask8 out_x = _mm256_cmplt_epi32_mask(cx, zero) | _mm256_cmpge_epi32_mask(cx, nx);
+    const __mmask8 out_y = _mm256_cmplt_epi32_mask(cy, zero) | _mm256_cmpge_epi32_mask(cy, ny);
+    if ((box_.periodic_x && out_x) || (box_.periodic_y && out_y)) {
+      scalar(i, 8);
+      continue;
+    }
+    const __m256i kx = _mm256_min_epi32(_mm256_max_epi32(cx, zero), last_x);
+    const __m256i ky = _mm256_min_epi32(_mm256_max_epi32(cy, zero), last_y);
+    __m256i key = _mm256_add_epi32(_mm256_mullo_epi32(ky, nx), kx);
+    const __mmask8 is_boundary = _mm256_cmpge_epi32_mask(_mm256_add_epi32(_mm256_set1_epi32(i), lanes),
+                                                         _mm256_set1_epi32(fluid));
+    key = _mm256_mask_add_epi32(key, is_boundary, key, boundary);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(key_of_.data() + i), key);
+  }
+#endif
+  scalar(i, hi - i);
+  return moved;
+}
+
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
   const size_t previous = pair_count();  // sizes the row buffers at once, not by doubling
@@ -359,12 +412,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     int* count = histogram_.data() + static_cast<size_t>(t) * keys;
-    bool moved = false;  // a particle of the block outside the box along a periodic side
-    for (int i = lo; i < hi; ++i) {
-      double xi = x_built_[i] = x[i], yi = y_built_[i] = y[i];
-      key_of_[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
-      moved |= (xi != x[i]) | (yi != y[i]);
-    }
+    const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
 #pragma omp single

@@ -244,6 +244,9 @@ class NeighborGrid {
   void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].
   double adapted_skin(double d) const;
+  // Particles [lo, hi)'s sort keys into key_of_ (their positions into
+  // x_built_, y_built_); whether one lay outside the box along a periodic side.
+  bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
   // Cell `cell`'s candidates from the sorted order into c.
   void gather(int cell, Candidates& c) const;
 };
