@@ -397,21 +397,26 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // thread. The counting sort is stable whatever the thread count: each
   // thread counts its block's keys, and key k's slots go to the threads'
   // particles in thread order, so order_ is the serial sort's.
-#pragma omp parallel
+  // Buffers for the most threads the region can have, sized before it
+  // (one barrier fewer); each thread clears its own counts.
+#ifdef _OPENMP
+  const int team = omp_get_max_threads();
+#else
+  const int team = 1;
+#endif
+  if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
+  histogram_.resize(static_cast<size_t>(team) * keys);
+#pragma omp parallel num_threads(team)
   {
 #ifdef _OPENMP
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
 #else
     const int threads = 1, t = 0;
 #endif
-#pragma omp single
-    {
-      thread_lists_.resize(threads);
-      histogram_.assign(static_cast<size_t>(threads) * keys, 0);
-    }
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     int* count = histogram_.data() + static_cast<size_t>(t) * keys;
+    std::fill(count, count + keys, 0);
     const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
@@ -492,7 +497,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
 #pragma omp single
     {
       size_t total = 0;
-      for (const auto& l : thread_lists_) total += l.used;
+      for (int u = 0; u < threads; ++u) total += thread_lists_[u].used;
       list_.swap(thread_lists_[0].list);
       // An eighth of headroom, so a later build with a few more pairs
       // does not reallocate (no allocation once sizes settle).

@@ -10,8 +10,11 @@
 // settle. (Verlet lists: Verlet 1967, docs/references.md.)
 //
 // A rebuild costs a fraction of a step (docs/performance.md): the cells of a
-// block that sit side by side in the sorted order are scanned as one run of
-// contiguous positions, and the distance test and the packing of accepted
+// block that sit side by side in the sorted order form runs of contiguous
+// positions, each seen through one periodic image (a shift per run, no
+// minimum image per candidate); a cell's runs are copied once into one
+// contiguous candidate array that consecutive particles of the cell share,
+// two rows at a time, and the distance test and the packing of accepted
 // indices run sixteen candidates at a time where AVX-512 is available.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
