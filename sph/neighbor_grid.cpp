@@ -250,9 +250,10 @@ void NeighborGrid::gather(int cell, Candidates& c) const {
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
-    const Candidates& c = t.candidates;
-    scratch += (t.list.capacity() + c.index.capacity()) * sizeof(int) +
-               (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
+    scratch += t.list.capacity() * sizeof(int);
+    for (const Candidates& c : t.candidates)
+      scratch += c.index.capacity() * sizeof(int) +
+                 (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
   }
   return scratch + list_.capacity() * sizeof(int) +
          (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
@@ -451,8 +452,8 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     // both gathered into one contiguous candidate array per cell, reused
     // while consecutive particles share a cell.
     ThreadScratch& scratch = thread_lists_[t];
-    Candidates& cand = scratch.candidates;
-    cand.cell = -1;  // positions changed since the last build
+    for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
+    int victim = 0;  // the cache entry a new cell takes, round robin
     const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
     const double r2 = support2_;
     const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
@@ -460,7 +461,17 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     size_t used = 0;
     for (int a = lo; a < hi;) {
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
-      if (cell != cand.cell) gather(cell, cand);
+      // The last few cells' candidates stay: particles sorted by a grid of
+      // slightly other cells (the solver's, another skin) alternate
+      // between neighbouring cells of this one.
+      int hit = 0;
+      while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
+      if (hit == kCached) {
+        hit = victim;
+        victim = (victim + 1) % kCached;
+        gather(cell, scratch.candidates[hit]);
+      }
+      const Candidates& cand = scratch.candidates[hit];
       const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
       if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
       if (scratch.spare.size() < room) scratch.spare.resize(room * 9 / 8 + 64);

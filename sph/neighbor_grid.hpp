@@ -189,10 +189,11 @@ class NeighborGrid {
   };
 
  private:
+  static constexpr int kCached = 2;  // cells whose candidates a thread keeps
   struct ThreadScratch {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
-    Candidates candidates;
+    std::array<Candidates, kCached> candidates;  // the last cells gathered
     IntList spare;    // a second row built beside the first
   };
 
