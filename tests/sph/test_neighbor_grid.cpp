@@ -198,7 +198,7 @@ TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountClosedBox) { check_rows(fa
 // from the smallest a periodic side allows (three cells) up: every row holds
 // exactly the pairs within the list radius under the minimum image (brute
 // force), each once, in the reference's order.
-void check_edges(bool periodic_x, bool periodic_y, double lx, double ly) {
+void check_edges(bool periodic_x, bool periodic_y, double lx, double ly, bool by_cell = false) {
   sph::Box box;
   box.x0 = -0.7; box.x1 = box.x0 + lx; box.y0 = 0.3; box.y1 = box.y0 + ly;
   box.periodic_x = periodic_x;
@@ -221,6 +221,17 @@ void check_edges(bool periodic_x, bool periodic_y, double lx, double ly) {
   }
   while (xs.size() < 500) { xs.push_back(ux(rng)); ys.push_back(uy(rng)); }
   const int n = static_cast<int>(xs.size()), fluid = n - 60;
+  if (by_cell) {  // fluid, then boundary particles sorted by cell: rows built two at a time
+    const sph::NeighborGrid cells(box, support);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    const auto key = [&](int i) { return std::pair(i >= fluid, cells.cell_index(xs[i], ys[i])); };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+    std::vector<double> sx(n), sy(n);
+    for (int i = 0; i < n; ++i) { sx[i] = xs[order[i]]; sy[i] = ys[order[i]]; }
+    xs.swap(sx);
+    ys.swap(sy);
+  }
   Eigen::ArrayXd x = Eigen::Map<Eigen::ArrayXd>(xs.data(), n), y = Eigen::Map<Eigen::ArrayXd>(ys.data(), n);
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -252,6 +263,13 @@ TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSmallestPeriodicBox) { check_e
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicXY) { check_edges(true, true, 2.3, 1.7); }
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicX) { check_edges(true, false, 1.3, 1.1); }
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForceClosedBox) { check_edges(false, false, 1.3, 1.1); }
+// Particles in cell order, as the solver keeps them: consecutive rows share
+// their cell's candidates.
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellSmallestPeriodicBox) {
+  check_edges(true, true, 0.99, 1.0, true);
+}
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellPeriodicXY) { check_edges(true, true, 2.3, 1.7, true); }
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellClosedBox) { check_edges(false, false, 1.3, 1.1, true); }
 
 // The adaptive skin: larger when particles move further per update() call,
 // within its bounds, and the lists stay complete throughout.
