@@ -31,7 +31,7 @@ void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>
 }
 
 NeighborGrid::NeighborGrid(const Box& bounds, double support, Skin skin)
-    : box_(bounds), image_(bounds), policy_(skin), support_(support) {
+    : box_(bounds), policy_(skin), support_(support) {
   // The largest skin <= the requested one that keeps 3 cells per periodic side.
   max_skin_ = (skin.adaptive ? std::max(skin.max_fraction, skin.fraction) : skin.fraction) * support;
   if (box_.periodic_x) max_skin_ = std::min(max_skin_, box_.lx() / 3.0 - support);
@@ -60,7 +60,9 @@ void NeighborGrid::size_cells() {
                                 std::to_string(3 * support_) + " m)");
   cell_w_ = box_.lx() / nx_;
   cell_h_ = box_.ly() / ny_;
-  // Each cell's 3x3 block, row by row, as runs of consecutive cells.
+  // Each cell's 3x3 block, row by row, as runs of consecutive cells in one
+  // image: a cell reached across a periodic side is shifted by the length.
+  const double lx = box_.lx(), ly = box_.ly();
   runs_.clear();
   run_start_.assign(1, 0);
   for (int cy = 0; cy < ny_; ++cy)
@@ -69,14 +71,18 @@ void NeighborGrid::size_cells() {
       for (int oy = -1; oy <= 1; ++oy)
         for (int ox = -1; ox <= 1; ++ox) {
           int ix = cx + ox, iy = cy + oy;
-          if (box_.periodic_x) ix = (ix + nx_) % nx_;
-          if (box_.periodic_y) iy = (iy + ny_) % ny_;
+          double shift_x = 0.0, shift_y = 0.0;
+          if (box_.periodic_x && ix < 0) ix += nx_, shift_x = lx;
+          if (box_.periodic_x && ix >= nx_) ix -= nx_, shift_x = -lx;
+          if (box_.periodic_y && iy < 0) iy += ny_, shift_y = ly;
+          if (box_.periodic_y && iy >= ny_) iy -= ny_, shift_y = -ly;
           if (ix < 0 || ix >= nx_ || iy < 0 || iy >= ny_) continue;
           const int c = iy * nx_ + ix;
-          if (runs_.size() > first_run && runs_.back().last + 1 == c)
-            runs_.back().last = c;
+          Run* last = runs_.size() > first_run ? &runs_.back() : nullptr;
+          if (last && last->last + 1 == c && last->shift_x == shift_x && last->shift_y == shift_y)
+            last->last = c;
           else
-            runs_.push_back({c, c});
+            runs_.push_back({c, c, shift_x, shift_y});
         }
       run_start_.push_back(static_cast<int>(runs_.size()));
     }
@@ -88,69 +94,167 @@ namespace {
 // Slots past the last one that the list loops may read (whole blocks of 16).
 constexpr int kBlock = 16;
 
-// Writes order[s] for the slots s in [s0, s1) whose positions lie within
-// r2 of (xa, ya) under the minimum image, but slot `self`, to out[n...],
-// and returns the new n. Reads up to kBlock - 1 slots past s1 and writes up
-// to kBlock entries past the new n.
-[[gnu::always_inline]] inline size_t append_within(const double* xs, const double* ys, const int* order,
-                                                   int s0, int s1, double xa, double ya,
-                                                   const PeriodicImage& image, double r2, int self,
-                                                   int* out, size_t n) {
+// Copies n >= 1 elements from `from` to `to` in whole 64-byte vectors: reads
+// and writes up to 64 bytes past the n-th (both must be readable or
+// writable there).
+template <class T>
+[[gnu::always_inline]] inline void copy_overrun(const T* from, T* to, int n) {
+  constexpr int kPer = 64 / sizeof(T);
+#ifdef __AVX512F__
+  for (int i = 0; i < n; i += kPer)
+    _mm512_storeu_si512(to + i, _mm512_loadu_si512(from + i));
+#else
+  std::copy(from, from + (n + kPer - 1) / kPer * kPer, to);
+#endif
+}
+
+// For each of K particles k: writes idx[s] for the candidates s in [s0, s1)
+// whose positions lie within r2 of (xa[k], ya[k]), r_a - r_b = (xa - x[s] +
+// shift_x[s], ya - y[s] + shift_y[s]), but particle self[k], to
+// out[k][n[k]...], advancing n[k]. K > 1: particles of one cell share the
+// candidates' loads and the loop. Shifted = false: all shifts are zero (no
+// cell of the block lies across a periodic side; most cells), and the adds
+// are skipped. Adding +-L after the difference is what the minimum image
+// d - L nearbyint(d / L) computes for these cells, to the last bit. Reads up
+// to kBlock - 1 candidates past s1 and writes up to kBlock entries past each
+// new n[k].
+template <bool Shifted, int K>
+[[gnu::always_inline]] inline void append_within(const NeighborGrid::Candidates& c, int s0, int s1,
+                                                 const double* xa, const double* ya, double r2,
+                                                 const int* self, int* const* out, size_t* n) {
+  const double *xs = c.x.data(), *ys = c.y.data(), *sx = c.shift_x.data(), *sy = c.shift_y.data();
+  const int* idx = c.index.data();
 #ifdef __AVX512F__
   // Sixteen candidates at a time: the distance test gives a mask, and a
   // compress packs the accepted indices into one store.
-  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya);
-  const __m512d vlx = _mm512_set1_pd(image.lx), vix = _mm512_set1_pd(image.inv_lx);
-  const __m512d vly = _mm512_set1_pd(image.ly), viy = _mm512_set1_pd(image.inv_ly);
+  __m512d vxa[K], vya[K];
+  __m512i vself[K];
+  for (int k = 0; k < K; ++k) {
+    vxa[k] = _mm512_set1_pd(xa[k]);
+    vya[k] = _mm512_set1_pd(ya[k]);
+    vself[k] = _mm512_set1_epi32(self[k]);
+  }
   const __m512d vr2 = _mm512_set1_pd(r2);
-  // PeriodicImage::apply: d - L nearbyint(d / L), lane by lane.
-  const auto image_of = [](__m512d d, __m512d l, __m512d inv) {
-    const __m512d k = _mm512_maskz_roundscale_pd(0xff, _mm512_mul_pd(d, inv),
-                                                 _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-    return _mm512_sub_pd(d, _mm512_mul_pd(l, k));
-  };
   for (int s = s0; s < s1; s += kBlock) {
-    const __m512d dx0 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s)), vlx, vix);
-    const __m512d dx1 = image_of(_mm512_sub_pd(vxa, _mm512_loadu_pd(xs + s + 8)), vlx, vix);
-    const __m512d dy0 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s)), vly, viy);
-    const __m512d dy1 = image_of(_mm512_sub_pd(vya, _mm512_loadu_pd(ys + s + 8)), vly, viy);
-    const __mmask8 k0 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy0, dy0, _mm512_mul_pd(dx0, dx0)), vr2, _CMP_LT_OQ);
-    const __mmask8 k1 = _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy1, dy1, _mm512_mul_pd(dx1, dx1)), vr2, _CMP_LT_OQ);
-    unsigned keep = k0 | static_cast<unsigned>(k1) << 8;
-    if (s1 - s < kBlock) keep &= (1u << (s1 - s)) - 1;
-    if (static_cast<unsigned>(self - s) < static_cast<unsigned>(kBlock)) keep &= ~(1u << (self - s));
-    const __m512i idx = _mm512_loadu_si512(order + s);
-    _mm512_storeu_si512(out + n, _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), idx));
-    n += static_cast<size_t>(__builtin_popcount(keep));
+    const __m512d x0 = _mm512_loadu_pd(xs + s), x1 = _mm512_loadu_pd(xs + s + 8);
+    const __m512d y0 = _mm512_loadu_pd(ys + s), y1 = _mm512_loadu_pd(ys + s + 8);
+    __m512d sx0 = _mm512_setzero_pd(), sx1 = sx0, sy0 = sx0, sy1 = sx0;
+    if constexpr (Shifted) {
+      sx0 = _mm512_loadu_pd(sx + s), sx1 = _mm512_loadu_pd(sx + s + 8);
+      sy0 = _mm512_loadu_pd(sy + s), sy1 = _mm512_loadu_pd(sy + s + 8);
+    }
+    const __m512i id = _mm512_loadu_si512(idx + s);
+    const unsigned tail = s1 - s < kBlock ? (1u << (s1 - s)) - 1 : 0xffffu;
+    for (int k = 0; k < K; ++k) {
+      __m512d dx0 = _mm512_sub_pd(vxa[k], x0), dx1 = _mm512_sub_pd(vxa[k], x1);
+      __m512d dy0 = _mm512_sub_pd(vya[k], y0), dy1 = _mm512_sub_pd(vya[k], y1);
+      if constexpr (Shifted) {
+        dx0 = _mm512_add_pd(dx0, sx0), dx1 = _mm512_add_pd(dx1, sx1);
+        dy0 = _mm512_add_pd(dy0, sy0), dy1 = _mm512_add_pd(dy1, sy1);
+      }
+      const auto within = [vr2](__m512d dx, __m512d dy) {
+        return _mm512_cmp_pd_mask(_mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)), vr2, _CMP_LT_OQ);
+      };
+      const unsigned near = within(dx0, dy0) | static_cast<unsigned>(within(dx1, dy1)) << 8;
+      const unsigned keep = near & _mm512_cmpneq_epi32_mask(id, vself[k]) & tail;
+      _mm512_storeu_si512(out[k] + n[k], _mm512_maskz_compress_epi32(static_cast<__mmask16>(keep), id));
+      n[k] += static_cast<size_t>(__builtin_popcount(keep));
+    }
   }
 #else
   // Branch-free appends: every candidate is written, and the end advances
   // only for accepted ones (about a third), which a branch would mispredict.
-  for (int s = s0; s < s1; ++s) {
-    double dx = xa - xs[s], dy = ya - ys[s];
-    image.apply(dx, dy);
-    out[n] = order[s];
-    n += (dx * dx + dy * dy < r2) & (s != self);
-  }
+  for (int s = s0; s < s1; ++s)
+    for (int k = 0; k < K; ++k) {
+      double dx = xa[k] - xs[s], dy = ya[k] - ys[s];
+      if constexpr (Shifted) {
+        dx += sx[s];
+        dy += sy[s];
+      }
+      out[k][n[k]] = idx[s];
+      n[k] += (dx * dx + dy * dy < r2) & (idx[s] != self[k]);
+    }
 #endif
-  return n;
+}
+
+// The rows of K particles a0, a0 + 1, ... of one cell, all fluid or all
+// boundary, from the candidates: each row's fluid part, then (fluid only)
+// its boundary part. The first row goes to out[0][n[0]...], the others to
+// out[k][0...]; returns each row's split (fluid part's end) in split[k] and
+// end in n[k].
+template <bool Shifted, int K>
+[[gnu::always_inline]] inline void rows_of(const NeighborGrid::Candidates& c, int a0, bool fluid,
+                                           const double* xs, const double* ys, const int* slot, double r2,
+                                           int* const* out, size_t* n, size_t* split) {
+  double xa[K], ya[K];
+  int self[K], none[K];
+  for (int k = 0; k < K; ++k) {
+    xa[k] = xs[slot[a0 + k]];
+    ya[k] = ys[slot[a0 + k]];
+    self[k] = a0 + k;
+    none[k] = -1;
+  }
+  append_within<Shifted, K>(c, 0, c.fluid_end, xa, ya, r2, self, out, n);
+  for (int k = 0; k < K; ++k) split[k] = n[k];
+  if (fluid) append_within<Shifted, K>(c, c.fluid_end, c.end, xa, ya, r2, none, out, n);
 }
 
 }  // namespace
 
-int NeighborGrid::candidates(int c) const {
+void NeighborGrid::gather(int cell, Candidates& c) const {
   const int cells = cell_count();
+  const Run* r0 = runs_.data() + run_start_[cell];
+  const Run* r1 = runs_.data() + run_start_[cell + 1];
   int total = 0;
-  for (int r = run_start_[c]; r < run_start_[c + 1]; ++r) {
-    const Run& run = runs_[r];
-    total += start_[run.last + 1] - start_[run.first] + start_[cells + run.last + 1] - start_[cells + run.first];
+  bool shifted = false;
+  for (const Run* r = r0; r != r1; ++r) {
+    total += start_[r->last + 1] - start_[r->first] + start_[cells + r->last + 1] - start_[cells + r->first];
+    shifted |= r->shift_x != 0.0 || r->shift_y != 0.0;
   }
-  return total;
+  const size_t size = static_cast<size_t>(total) + kBlock;
+  if (c.index.size() < size) {  // grows only: no allocation once sizes settle
+    const size_t grown = size * 9 / 8 + 64;
+    for (auto* v : {&c.x, &c.y, &c.shift_x, &c.shift_y}) v->resize(grown);
+    c.index.resize(grown);
+  }
+  // Whole vectors at a time: the copies may run up to a vector past a run's
+  // end (the sources and c hold kBlock readable slots past their ends), the
+  // next run overwriting the excess.
+  int m = 0;
+  for (const int part : {0, cells}) {
+    for (const Run* r = r0; r != r1; ++r) {
+      const int s0 = start_[part + r->first], len = start_[part + r->last + 1] - s0;
+      if (len == 0) continue;
+      copy_overrun(x_sorted_.data() + s0, c.x.data() + m, len);
+      copy_overrun(y_sorted_.data() + s0, c.y.data() + m, len);
+      copy_overrun(order_.data() + s0, c.index.data() + m, len);
+      if (shifted) {
+        std::fill(c.shift_x.data() + m, c.shift_x.data() + m + len, r->shift_x);
+        std::fill(c.shift_y.data() + m, c.shift_y.data() + m + len, r->shift_y);
+      }
+      m += len;
+    }
+    if (part == 0) c.fluid_end = m;
+  }
+  // kBlock readable candidates past the last (zeros, masked by the loops).
+  std::fill(c.x.data() + m, c.x.data() + m + kBlock, 0.0);
+  std::fill(c.y.data() + m, c.y.data() + m + kBlock, 0.0);
+  std::fill(c.shift_x.data() + m, c.shift_x.data() + m + kBlock, 0.0);
+  std::fill(c.shift_y.data() + m, c.shift_y.data() + m + kBlock, 0.0);
+  std::fill(c.index.data() + m, c.index.data() + m + kBlock, 0);
+  c.end = m;
+  c.cell = cell;
+  c.shifted = shifted;
 }
 
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
-  for (const auto& t : thread_lists_) scratch += t.list.capacity() * sizeof(int);
+  for (const auto& t : thread_lists_) {
+    scratch += t.list.capacity() * sizeof(int);
+    for (const Candidates& c : t.candidates)
+      scratch += c.index.capacity() * sizeof(int) +
+                 (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
+  }
   return scratch + list_.capacity() * sizeof(int) +
          (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
          (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
@@ -216,6 +320,57 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
   build(x, y, fluid);
 }
 
+bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, int fluid) {
+  const int cells = cell_count();
+  bool moved = false;
+  // The cell of particles [i, i + count), cell_of() one by one.
+  const auto scalar = [&](int i, int count) {
+    for (int e = i + count; i < e; ++i) {
+      double xi = x_built_[i] = x[i], yi = y_built_[i] = y[i];
+      key_of_[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
+      moved |= (xi != x[i]) | (yi != y[i]);
+    }
+  };
+  int i = lo;
+#ifdef __AVX512F__
+  // Eight at a time, the same divisions and floors as cell_of(); a block
+  // with a particle outside the box along a periodic side (rare) goes
+  // through cell_of().
+  const __m512d x0 = _mm512_set1_pd(box_.x0), y0 = _mm512_set1_pd(box_.y0);
+  const __m512d w = _mm512_set1_pd(cell_w_), h = _mm512_set1_pd(cell_h_);
+  const __m256i zero = _mm256_setzero_si256(), nx = _mm256_set1_epi32(nx_), ny = _mm256_set1_epi32(ny_);
+  const __m256i last_x = _mm256_set1_epi32(nx_ - 1), last_y = _mm256_set1_epi32(ny_ - 1);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), boundary = _mm256_set1_epi32(cells);
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  for (; i + 8 <= hi; i += 8) {
+    const __m512d vx = _mm512_loadu_pd(x + i), vy = _mm512_loadu_pd(y + i);
+    _mm512_storeu_pd(x_built_.data() + i, vx);
+    _mm512_storeu_pd(y_built_.data() + i, vy);
+    // (maskz forms: GCC 12 warns about the plain ones' undefined sources.)
+    const auto cell = [](__m512d v, __m512d origin, __m512d width) {
+      const __m512d u = _mm512_div_pd(_mm512_sub_pd(v, origin), width);
+      return _mm512_maskz_cvttpd_epi32(0xff, _mm512_maskz_roundscale_pd(0xff, u, kFloor));
+    };
+    const __m256i cx = cell(vx, x0, w), cy = cell(vy, y0, h);
+    const __mmask8 out_x = _mm256_cmplt_epi32_mask(cx, zero) | _mm256_cmpge_epi32_mask(cx, nx);
+    const __mmask8 out_y = _mm256_cmplt_epi32_mask(cy, zero) | _mm256_cmpge_epi32_mask(cy, ny);
+    if ((box_.periodic_x && out_x) || (box_.periodic_y && out_y)) {
+      scalar(i, 8);
+      continue;
+    }
+    const __m256i kx = _mm256_min_epi32(_mm256_max_epi32(cx, zero), last_x);
+    const __m256i ky = _mm256_min_epi32(_mm256_max_epi32(cy, zero), last_y);
+    __m256i key = _mm256_add_epi32(_mm256_mullo_epi32(ky, nx), kx);
+    const __mmask8 is_boundary = _mm256_cmpge_epi32_mask(_mm256_add_epi32(_mm256_set1_epi32(i), lanes),
+                                                         _mm256_set1_epi32(fluid));
+    key = _mm256_mask_add_epi32(key, is_boundary, key, boundary);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(key_of_.data() + i), key);
+  }
+#endif
+  scalar(i, hi - i);
+  return moved;
+}
+
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
   const size_t previous = pair_count();  // sizes the row buffers at once, not by doubling
@@ -243,26 +398,27 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // thread. The counting sort is stable whatever the thread count: each
   // thread counts its block's keys, and key k's slots go to the threads'
   // particles in thread order, so order_ is the serial sort's.
-#pragma omp parallel
+  // Buffers for the most threads the region can have, sized before it
+  // (one barrier fewer); each thread clears its own counts.
+#ifdef _OPENMP
+  const int team = omp_get_max_threads();
+#else
+  const int team = 1;
+#endif
+  if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
+  histogram_.resize(static_cast<size_t>(team) * keys);
+#pragma omp parallel num_threads(team)
   {
 #ifdef _OPENMP
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
 #else
     const int threads = 1, t = 0;
 #endif
-#pragma omp single
-    {
-      thread_lists_.resize(threads);
-      histogram_.assign(static_cast<size_t>(threads) * keys, 0);
-    }
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     int* count = histogram_.data() + static_cast<size_t>(t) * keys;
-    for (int i = lo; i < hi; ++i) {
-      x_built_[i] = x[i];
-      y_built_[i] = y[i];
-      key_of_[i] = cell_index(x[i], y[i]) + (i >= fluid ? cells : 0);
-    }
+    std::fill(count, count + keys, 0);
+    const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
 #pragma omp single
@@ -278,8 +434,6 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
         }
       }
       start_[keys] = slot;
-      max_candidates_ = 0;
-      for (int c = 0; c < cells; ++c) max_candidates_ = std::max(max_candidates_, candidates(c));
     }
     for (int i = lo; i < hi; ++i) {
       const int s = count[key_of_[i]]++;
@@ -288,35 +442,64 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       x_sorted_[s] = x[i];
       y_sorted_[s] = y[i];
     }
+    // The sorted positions in their cells' images (the runs' shifts assume them).
+    if (moved)
+      for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
 #pragma omp barrier
 
     // Rows of the block into this thread's buffer: the fluid part over the
-    // runs' fluid slots, then (fluid particles only) the boundary part.
+    // block's fluid slots, then (fluid particles only) its boundary slots,
+    // both gathered into one contiguous candidate array per cell, reused
+    // while consecutive particles share a cell.
     ThreadScratch& scratch = thread_lists_[t];
+    for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
+    int victim = 0;  // the cache entry a new cell takes, round robin
     const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
-    const int* order = order_.data();
     const double r2 = support2_;
-    const size_t room = static_cast<size_t>(max_candidates_) + kBlock;  // one row's most writes
-    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + room;
+    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
     if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
-    for (int a = lo; a < hi; ++a) {
-      if (used + room > scratch.list.size()) scratch.list.resize((used + room) * 9 / 8 + 1024);
-      int* out = scratch.list.data();
-      const int self = slot_of_[a];
+    for (int a = lo; a < hi;) {
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
-      const double xa = xs[self], ya = ys[self];
-      const Run* r0 = runs_.data() + run_start_[cell];
-      const Run* r1 = runs_.data() + run_start_[cell + 1];
-      for (const Run* r = r0; r != r1; ++r)
-        used = append_within(xs, ys, order, start_[r->first], start_[r->last + 1], xa, ya, image_, r2,
-                             self, out, used);
-      list_split_[a] = used;  // block-local for now
-      if (a < fluid)
-        for (const Run* r = r0; r != r1; ++r)
-          used = append_within(xs, ys, order, start_[cells + r->first], start_[cells + r->last + 1], xa,
-                               ya, image_, r2, -1, out, used);
-      list_start_[a + 1] = used;
+      // The last few cells' candidates stay: particles sorted by a grid of
+      // slightly other cells (the solver's, another skin) alternate
+      // between neighbouring cells of this one.
+      int hit = 0;
+      while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
+      if (hit == kCached) {
+        hit = victim;
+        victim = (victim + 1) % kCached;
+        gather(cell, scratch.candidates[hit]);
+      }
+      const Candidates& cand = scratch.candidates[hit];
+      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
+      if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
+      if (scratch.spare.size() < room) scratch.spare.resize(room * 9 / 8 + 64);
+      // Two rows at once when the next particle shares the cell and kind:
+      // the second row into `spare`, then after the first.
+      const bool pair = a + 1 < hi && key_of_[a + 1] == key;
+      int* out[2] = {scratch.list.data(), scratch.spare.data()};
+      size_t ends[2] = {used, 0}, splits[2];
+      const bool is_fluid = a < fluid;
+      if (pair) {
+        if (cand.shifted)
+          rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      } else {
+        if (cand.shifted)
+          rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      }
+      list_split_[a] = splits[0];  // block-local for now
+      list_start_[a + 1] = used = ends[0];
+      if (pair) {
+        if (ends[1] > 0) copy_overrun(out[1], out[0] + used, static_cast<int>(ends[1]));
+        list_split_[a + 1] = used + splits[1];
+        list_start_[a + 2] = used += ends[1];
+      }
+      a += pair ? 2 : 1;
     }
     scratch.used = used;
 #pragma omp barrier
@@ -325,7 +508,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
 #pragma omp single
     {
       size_t total = 0;
-      for (const auto& l : thread_lists_) total += l.used;
+      for (int u = 0; u < threads; ++u) total += thread_lists_[u].used;
       list_.swap(thread_lists_[0].list);
       // An eighth of headroom, so a later build with a few more pairs
       // does not reallocate (no allocation once sizes settle).

@@ -10,8 +10,11 @@
 // settle. (Verlet lists: Verlet 1967, docs/references.md.)
 //
 // A rebuild costs a fraction of a step (docs/performance.md): the cells of a
-// block that sit side by side in the sorted order are scanned as one run of
-// contiguous positions, and the distance test and the packing of accepted
+// block that sit side by side in the sorted order form runs of contiguous
+// positions, each seen through one periodic image (a shift per run, no
+// minimum image per candidate); a cell's runs are copied once into one
+// contiguous candidate array that consecutive particles of the cell share,
+// two rows at a time, and the distance test and the packing of accepted
 // indices run sixteen candidates at a time where AVX-512 is available.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
@@ -150,16 +153,7 @@ class NeighborGrid {
   size_t bytes() const;
 
   // The cell holding (x, y): cy * cells_x() + cx, the binning build() uses.
-  int cell_index(double x, double y) const {
-    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
-    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
-    // Positions are kept in the box: the modulo (a division) is rarely needed.
-    if (box_.periodic_x && (cx < 0 || cx >= nx_)) cx = ((cx % nx_) + nx_) % nx_;
-    if (box_.periodic_y && (cy < 0 || cy >= ny_)) cy = ((cy % ny_) + ny_) % ny_;
-    cx = std::clamp(cx, 0, nx_ - 1);
-    cy = std::clamp(cy, 0, ny_ - 1);
-    return cy * nx_ + cx;
-  }
+  int cell_index(double x, double y) const { return cell_of(x, y); }
   int cell_count() const { return nx_ * ny_; }
 
   double support() const { return support_; }
@@ -169,19 +163,41 @@ class NeighborGrid {
   int cells_y() const { return ny_; }
 
  private:
-  // Consecutive cells [first, last] of one cell's 3x3 block: their
-  // particles sit in consecutive slots of the sorted order.
+  // Consecutive cells [first, last] of one cell's 3x3 block, all seen
+  // through one periodic image: their particles sit in consecutive slots of
+  // the sorted order, and r_a - r_b is (x_a - x_b + shift_x, y_a - y_b +
+  // shift_y), the shift 0 or a box length (nonzero only for cells reached
+  // across a periodic side).
   struct Run {
     int first, last;
+    double shift_x, shift_y;
   };
   using IntList = std::vector<int, AlignedAllocator<int>>;
+  using DoubleList = std::vector<double, AlignedAllocator<double>>;
+
+ public:
+  // One cell's candidates: the particles of its block's cells, run by run
+  // (the rows' order), fluid ones [0, fluid_end), then boundary ones
+  // [fluid_end, end), with their positions (in the cell's sorted image) and
+  // the periodic shifts r_a - r_b adds (all zero unless `shifted`).
+  struct Candidates {
+    DoubleList x, y, shift_x, shift_y;
+    IntList index;
+    int fluid_end = 0, end = 0;
+    int cell = -1;  // the cell gathered, -1: none
+    bool shifted = false;
+  };
+
+ private:
+  static constexpr int kCached = 2;  // cells whose candidates a thread keeps
   struct ThreadScratch {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
+    std::array<Candidates, kCached> candidates;  // the last cells gathered
+    IntList spare;    // a second row built beside the first
   };
 
   Box box_;
-  PeriodicImage image_;
   Skin policy_;
   double support_, skin_, max_skin_, support2_;  // support2_: (support + skin)^2, the list radius
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
@@ -199,7 +215,6 @@ class NeighborGrid {
   std::vector<int> histogram_; // per thread and key: count, then first slot
   std::vector<int> order_;     // particle indices sorted by key (stable)
   std::vector<int> slot_of_;   // inverse of order_
-  int max_candidates_ = 0;     // most slots any cell's block covers, at the last build
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
   // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
   // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
@@ -208,12 +223,36 @@ class NeighborGrid {
   IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
+  // The cell holding (x, y), a position along a periodic side outside the
+  // box (or on its upper edge) belonging to the cell the box length(s) bring
+  // it to; (x, y) is moved by those lengths, into the image its cell's runs
+  // assume. Positions are kept in the box: the division is rarely needed.
+  int cell_of(double& x, double& y) const {
+    int cx = static_cast<int>(std::floor((x - box_.x0) / cell_w_));
+    int cy = static_cast<int>(std::floor((y - box_.y0) / cell_h_));
+    if (box_.periodic_x && (cx < 0 || cx >= nx_)) {
+      const int k = cx >= 0 ? cx / nx_ : -((nx_ - 1 - cx) / nx_);  // floor(cx / nx_)
+      cx -= k * nx_;
+      x -= k * box_.lx();
+    }
+    if (box_.periodic_y && (cy < 0 || cy >= ny_)) {
+      const int k = cy >= 0 ? cy / ny_ : -((ny_ - 1 - cy) / ny_);
+      cy -= k * ny_;
+      y -= k * box_.ly();
+    }
+    cx = std::clamp(cx, 0, nx_ - 1);
+    cy = std::clamp(cy, 0, ny_ - 1);
+    return cy * nx_ + cx;
+  }
   // Cells (and their blocks' runs) no smaller than the list radius, support + skin.
   void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].
   double adapted_skin(double d) const;
-  // The slots cell c's block covers, fluid and boundary.
-  int candidates(int c) const;
+  // Particles [lo, hi)'s sort keys into key_of_ (their positions into
+  // x_built_, y_built_); whether one lay outside the box along a periodic side.
+  bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
+  // Cell `cell`'s candidates from the sorted order into c.
+  void gather(int cell, Candidates& c) const;
 };
 
 }  // namespace sph
