@@ -119,12 +119,11 @@ class PairLoop final : public ForceEvaluator {
     const double w0 = k_.w(0.0), eps_h2 = eps_h2_;
     const double r2_floor = 1e-12 * prm_.h * prm_.h;
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
-    // A particle farther than support + 2 skin from every periodic edge has
-    // no neighbour across one (each entry was within support + skin at the
-    // list's build, and both ends have since moved under half the skin; the
-    // positions are kept in the box), so its pairs skip the minimum image,
-    // which would subtract an exact zero from each of them.
-    const double margin = grid.support() + 2.0 * grid.skin();
+    // A particle at least the grid's pair reach from every periodic edge
+    // has no listed neighbour across one, so its pairs skip the minimum
+    // image, which would subtract an exact zero from each of them. Only a's
+    // own position decides: one outside the box counts as near an edge.
+    const double margin = grid.pair_reach();
     auto near_periodic_edge = [&](double xa, double ya) {
       return (box_.periodic_x && !(xa - box_.x0 >= margin && box_.x1 - xa >= margin)) ||
              (box_.periodic_y && !(ya - box_.y0 >= margin && box_.y1 - ya >= margin));

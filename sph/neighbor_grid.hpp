@@ -159,6 +159,10 @@ class NeighborGrid {
   double support() const { return support_; }
   // The skin of the current lists [m].
   double skin() const { return skin_; }
+  // After update(), every listed pair is closer than this [m]: within
+  // support + skin at the build, and both ends have since moved under half
+  // the skin (else update() rebuilt).
+  double pair_reach() const { return support_ + 2.0 * skin_; }
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
 
