@@ -39,8 +39,9 @@ wall() {
 args=("$@")
 best_a=""; best_b=""
 for ((i = 0; i < repeat; i++)); do
-  read -r wa steps_a n_a < <(wall "$a")
-  read -r wb steps_b n_b < <(wall "$b")
+  out_a=$(wall "$a"); out_b=$(wall "$b")  # a failed run exits here with its error
+  read -r wa steps_a n_a <<<"$out_a"
+  read -r wb steps_b n_b <<<"$out_b"
   [[ $steps_a == "$steps_b" && $n_a == "$n_b" ]] || die "A and B ran different runs ($steps_a vs $steps_b steps, $n_a vs $n_b particles)"
   best_a=$(python3 -c "print(min(float('${best_a:-inf}'), $wa))")
   best_b=$(python3 -c "print(min(float('${best_b:-inf}'), $wb))")
