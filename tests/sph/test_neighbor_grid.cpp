@@ -317,3 +317,42 @@ TEST(NeighborGrid, AdaptiveSkinFollowsTheDisplacementPerCall) {
 }
 
 }  // namespace
+
+// pair_reach() bounds every listed pair's distance after update(): particles
+// moved by random steps (each update() call either keeps the lists, all
+// displacements under half the skin, or rebuilds them) stay within it. A
+// bound of support + skin (the list radius at the build) fails here.
+TEST(NeighborGrid, PairReachBoundsEveryListedPairAfterUpdate) {
+  sph::Box box;
+  box.x1 = box.y1 = 1.0;
+  box.periodic_x = box.periodic_y = true;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1), step(-1, 1);
+  const int n = 400;
+  Eigen::ArrayXd x(n), y(n);
+  for (int i = 0; i < n; ++i) { x[i] = u(rng); y[i] = u(rng); }
+  sph::NeighborGrid grid(box, 0.2);
+  grid.build(x, y);
+  double farthest = 0;
+  for (int call = 0; call < 60; ++call) {
+    for (int i = 0; i < n; ++i) {
+      double xi = x[i] + 0.004 * step(rng), yi = y[i] + 0.004 * step(rng);
+      box.wrap(xi, yi);
+      x[i] = xi;
+      y[i] = yi;
+    }
+    grid.update(x, y);
+    for (int a = 0; a < n; ++a) {
+      const auto r = grid.row(a);
+      for (const int* k = r.begin; k != r.end; ++k) {
+        double dx = x[a] - x[*k], dy = y[a] - y[*k];
+        box.min_image(dx, dy);
+        const double d = std::hypot(dx, dy);
+        ASSERT_LT(d, grid.pair_reach()) << "call " << call;
+        farthest = std::max(farthest, d);
+      }
+    }
+  }
+  EXPECT_GT(grid.builds(), 1);  // the walk used the skin up at least once
+  EXPECT_GT(farthest, grid.support());  // lists reach past the support, into the skin
+}
