@@ -116,9 +116,11 @@ class PairLoop final : public ForceEvaluator {
       v->resize(entries);
     }
     const int* first = grid.row(0).begin;  // entry e of the list is first[e]
-    const double w0 = k_.w(0.0), eps_h2 = eps_h2_;
+    const Kernel kern = k_;  // a local copy, not reloaded after each store
+    const double w0 = kern.w(0.0), eps_h2 = eps_h2_, w_scale = kern.w_scale(), dw_scale = kern.dw_scale();
     const double r2_floor = 1e-12 * prm_.h * prm_.h;
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data(), *pack = pack_.data();
+    double *gx = gx_.data(), *gy = gy_.data(), *q = q_.data(), *w_out = w_.data();
     // A particle at least the grid's pair reach from every periodic edge
     // has no listed neighbour across one, so its pairs skip the minimum
     // image, which would subtract an exact zero from each of them. Only a's
@@ -146,22 +148,24 @@ class PairLoop final : public ForceEvaluator {
         const Vec d2 = dx * dx + dy * dy, r2 = max(d2, Vec(r2_floor));
         const Vec r = sqrt(r2);  // W and dW/dr of the same r share their powers
         if (kSummation || keep_w) {
-          const Vec w = k_.w(r);
-          if (keep_w) simd::store_valid(w, w_.data() + e, valid);
+          const Vec w_shape = kern.w_shape(r);  // W / w_scale
+          if (keep_w) simd::store_valid(w_scale * w_shape, w_out + e, valid);
           if constexpr (kSummation) {
-            Vec term = mb * w;
+            Vec term = mb * w_shape;
             zero_past(term, valid);
             rho += term;
           }
         }
-        // One division gives both 1/r and 1/(r^2 + eta h^2).
-        const Vec inv = 1.0 / (r * (r2 + eps_h2));
-        const Vec f = k_.dw(r) * inv * (r2 + eps_h2);  // (dW/dr) / r: grad_a W_ab = f (dx, dy)
-        simd::store_valid(f * dx, gx_.data() + e, valid);
-        simd::store_valid(f * dy, gy_.data() + e, valid);
-        if (keep_q) simd::store_valid((f * r2) * (inv * r), q_.data() + e, valid);
+        // One division gives both 1/r and 1/(r^2 + eta h^2): with
+        // g = (dW/dr) / (r (r^2 + eta h^2)), (dW/dr) / r = g (r^2 + eta h^2) and q = g r^2.
+        const Vec t = r2 + eps_h2;
+        const Vec g = (dw_scale * kern.dw_shape(r)) / (r * t);
+        const Vec f = g * t;  // grad_a W_ab = f (dx, dy)
+        simd::store_valid(f * dx, gx + e, valid);
+        simd::store_valid(f * dy, gy + e, valid);
+        if (keep_q) simd::store_valid(g * r2, q + e, valid);
       }
-      if constexpr (kSummation) P.rho[a] = m[a] * w0 + reduce(rho);
+      if constexpr (kSummation) P.rho[a] = m[a] * w0 + w_scale * reduce(rho);
     }
   }
 
@@ -219,12 +223,12 @@ class PairLoop final : public ForceEvaluator {
     for (int b = nf; b < n; ++b) P.tu[b] = P.tv[b] = 0.0;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i];
+      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i], mi = P.m[i];
       double* q = &stress_[kStressRecord * i];  // qxx, qxy, qyx, qyy
-      q[0] = PressureGradient::particle_term(ru * P.tu[i], ir);
-      q[1] = PressureGradient::particle_term(ru * P.tv[i], ir);
-      q[2] = PressureGradient::particle_term(rv * P.tu[i], ir);
-      q[3] = PressureGradient::particle_term(rv * P.tv[i], ir);
+      q[0] = PressureGradient::particle_term(ru * P.tu[i], ir, mi);
+      q[1] = PressureGradient::particle_term(ru * P.tv[i], ir, mi);
+      q[2] = PressureGradient::particle_term(rv * P.tu[i], ir, mi);
+      q[3] = PressureGradient::particle_term(rv * P.tv[i], ir, mi);
     }
   }
 
@@ -242,7 +246,7 @@ class PairLoop final : public ForceEvaluator {
     r[kU] = P.u[i];
     r[kV] = P.v[i];
     r[kInvRho] = inv_rho_[i];
-    r[kQ] = PressureGradient::particle_term(P.p[i], inv_rho_[i]);
+    r[kQ] = PressureGradient::particle_term(P.p[i], inv_rho_[i], P.m[i]);
     const double vol = P.m[i] * inv_rho_[i];
     r[kVol2] = vol * vol;
   }
@@ -264,7 +268,9 @@ class PairLoop final : public ForceEvaluator {
     const double* ra = pack + kRecord * a;
     const double xa = ra[kX], ya = ra[kY], ua = ra[kU], va = ra[kV], ia = ra[kInvRho], qa = ra[kQ];
     [[maybe_unused]] const double nu = prm_.nu;
-    Vec ax = 0.0, ay = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
+    // The pressure-like terms (sx, sy) apart from the viscous ones (ax, ay):
+    // the formulation's row factor multiplies their sums once.
+    Vec ax = 0.0, ay = 0.0, sx = 0.0, sy = 0.0, drho = 0.0, bx = 0.0, by = 0.0;
     for (int k = 0; k < count; k += kLanes) {
       const int* idx = nb + k;
       const int valid = count - k;
@@ -282,35 +288,35 @@ class PairLoop final : public ForceEvaluator {
       Vec px = gx, py = gy;  // the gradient the pressure-like terms take
       if constexpr (kCorrected) {
         const KernelGradientCorrection& c = correction_;
-        const Vec w(w_.data() + e, simd::stdx::element_aligned);
+        const Vec w = stored(w_, e, valid);  // zero past the row, like gx and gy: not every coefficient has m_b
         px = c.a00[a] * gx + c.a01[a] * gy + w * c.cx[a];
         py = c.a10[a] * gx + c.a11[a] * gy + w * c.cy[a];
       }
-      const Vec s = PressureGradient::coefficient(qa, ia, qb, ib, mb);
+      using PG = PressureGradient;
+      const Vec s = PG::pair_coefficient(qa, qb, ib, mb);
+      sx -= s * px;
+      sy -= s * py;
       if constexpr (kViscous) {
         const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, Vec(q_.data() + e, simd::stdx::element_aligned));
         Vec du, dv;
         rel(idx, valid, dx, dy, ub, vb, du, dv);
-        ax += -s * px + visc * du;
-        ay += -s * py + visc * dv;
-      } else {
-        ax += -s * px;
-        ay += -s * py;
+        ax += visc * du;
+        ay += visc * dv;
       }
       if constexpr (Transport::kOn) {
         // div A in the formulation's shape, -A in the place of p I.
         const double* qa4 = &stress_[kStressRecord * a];
         const auto [qxx, qxy, qyx, qyy] = gather_fields<kStressRecord, 0>(stress_.data(), idx);
-        using PG = PressureGradient;
-        ax += PG::coefficient(qa4[0], ia, qxx, ib, mb) * px + PG::coefficient(qa4[1], ia, qxy, ib, mb) * py;
-        ay += PG::coefficient(qa4[2], ia, qyx, ib, mb) * px + PG::coefficient(qa4[3], ia, qyy, ib, mb) * py;
+        sx += PG::pair_coefficient(qa4[0], qxx, ib, mb) * px + PG::pair_coefficient(qa4[1], qxy, ib, mb) * py;
+        sy += PG::pair_coefficient(qa4[2], qyx, ib, mb) * px + PG::pair_coefficient(qa4[3], qyy, ib, mb) * py;
       }
       if constexpr (kContinuity) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
       const Vec vol = mb * ib;
       bx += vol * gx;
       by += vol * gy;
     }
-    return {reduce(ax), reduce(ay), reduce(drho), reduce(bx), reduce(by)};
+    const double row = PressureGradient::row_factor(ia);
+    return {reduce(ax) + row * reduce(sx), reduce(ay) + row * reduce(sy), reduce(drho), reduce(bx), reduce(by)};
   }
 
   // The self pair b = a of the corrected pressure and div A terms: grad^ W_aa
@@ -319,14 +325,15 @@ class PairLoop final : public ForceEvaluator {
     using PG = PressureGradient;
     const double gx = k_.w(0.0) * correction_.cx[a], gy = k_.w(0.0) * correction_.cy[a];
     const double ia = inv_rho_[a], qa = pack_[kRecord * a + kQ];
-    const double s = PG::coefficient(qa, ia, qa, ia, ma);
-    ax += -s * gx;
-    ay += -s * gy;
+    const double row = PG::row_factor(ia), s = PG::pair_coefficient(qa, qa, ia, ma);
+    double sx = -s * gx, sy = -s * gy;
     if constexpr (Transport::kOn) {
       const double* q = &stress_[kStressRecord * a];  // qxx, qxy, qyx, qyy
-      ax += PG::coefficient(q[0], ia, q[0], ia, ma) * gx + PG::coefficient(q[1], ia, q[1], ia, ma) * gy;
-      ay += PG::coefficient(q[2], ia, q[2], ia, ma) * gx + PG::coefficient(q[3], ia, q[3], ia, ma) * gy;
+      sx += PG::pair_coefficient(q[0], q[0], ia, ma) * gx + PG::pair_coefficient(q[1], q[1], ia, ma) * gy;
+      sy += PG::pair_coefficient(q[2], q[2], ia, ma) * gx + PG::pair_coefficient(q[3], q[3], ia, ma) * gy;
     }
+    ax += row * sx;
+    ay += row * sy;
   }
 
   template <bool kViscous, bool kCorrected, bool kContinuity>

@@ -21,28 +21,32 @@ struct QuinticSpline {
   explicit QuinticSpline(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (478.0 * M_PI * h_ * h_)), support(3.0 * h_) {}
 
-  double w(double r) const { return w_of(r); }
-  double dw(double r) const { return dw_of(r); }
-  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_of(r); }
-  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_of(r); }
+  double w(double r) const { return w_scale() * w_shape(r); }
+  double dw(double r) const { return dw_scale() * dw_shape(r); }
+  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_scale() * w_shape(r); }
+  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_scale() * dw_shape(r); }
 
- private:
+  // W = w_scale * w_shape(r), dW/dr = dw_scale * dw_shape(r): a pass over
+  // many pairs applies the constants once a row or folds them into its other
+  // factors (the pair geometry pass of sph/forces.cpp).
+  double w_scale() const { return sigma; }
+  double dw_scale() const { return -5.0 * sigma * inv_h; }
   // Branch-free: each piece is max(0, k - s)^5, so the pair loop has no
   // unpredictable branch on r.
   template <class T>
-  SPH_INLINE T w_of(T r) const {
+  SPH_INLINE T w_shape(T r) const {
     const T s = r * inv_h;
     const T a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
-    return sigma * (p5(a) - 6.0 * p5(b) + 15.0 * p5(c));
+    return p5(a) - 6.0 * p5(b) + 15.0 * p5(c);
   }
-
   template <class T>
-  SPH_INLINE T dw_of(T r) const {
+  SPH_INLINE T dw_shape(T r) const {
     const T s = r * inv_h;
     const T a = pos(3.0 - s), b = pos(2.0 - s), c = pos(1.0 - s);
-    return -5.0 * sigma * inv_h * (p4(a) - 6.0 * p4(b) + 15.0 * p4(c));
+    return p4(a) - 6.0 * p4(b) + 15.0 * p4(c);
   }
 
+ private:
   template <class T>
   SPH_INLINE static T pos(T x) {
     using std::max;  // stdx::max for vectors, by argument-dependent lookup
@@ -65,26 +69,27 @@ struct WendlandC2 {
   explicit WendlandC2(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)), support(2.0 * h_) {}
 
-  double w(double r) const { return w_of(r); }
-  double dw(double r) const { return dw_of(r); }
-  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_of(r); }
-  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_of(r); }
+  double w(double r) const { return w_scale() * w_shape(r); }
+  double dw(double r) const { return dw_scale() * dw_shape(r); }
+  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_scale() * w_shape(r); }
+  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_scale() * dw_shape(r); }
 
- private:
+  // W = w_scale * w_shape(r), dW/dr = dw_scale * dw_shape(r) (see QuinticSpline).
+  double w_scale() const { return sigma; }
+  double dw_scale() const { return -5.0 * sigma * inv_h; }
   template <class T>
-  SPH_INLINE T w_of(T r) const {
+  SPH_INLINE T w_shape(T r) const {
     using std::max;
     const T q = r * inv_h;
     const T t = max(T(0.0), 1.0 - 0.5 * q), t2 = t * t;
-    return sigma * t2 * t2 * (2.0 * q + 1.0);
+    return t2 * t2 * (2.0 * q + 1.0);
   }
-
   template <class T>
-  SPH_INLINE T dw_of(T r) const {
+  SPH_INLINE T dw_shape(T r) const {
     using std::max;
     const T q = r * inv_h;
     const T t = max(T(0.0), 1.0 - 0.5 * q);
-    return -5.0 * sigma * inv_h * q * t * t * t;
+    return q * t * t * t;
   }
 };
 

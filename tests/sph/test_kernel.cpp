@@ -36,6 +36,14 @@ void check_kernel(double h) {
   EXPECT_NEAR(k.w(k.support * (1 - 1e-9)), 0.0, 1e-20 / (h * h));
   EXPECT_NEAR(k.dw(0.0), 0.0, 1e-12 / (h * h * h));
   EXPECT_GT(k.w(0.0), k.w(0.5 * h));
+  // The vector forms give the scalar values lane by lane (the pair loops use
+  // them), to round-off: the compiler may fuse multiply-adds differently.
+  const sph::simd::Vec r([&](auto i) { return (0.3 + 0.7 * static_cast<double>(i)) * h; });
+  const sph::simd::Vec w = k.w(r), dw = k.dw(r);
+  for (int i = 0; i < sph::simd::kLanes; ++i) {
+    EXPECT_NEAR(w[i], k.w(r[i]), 1e-14 * std::abs(k.w(0.0))) << K::kName;
+    EXPECT_NEAR(dw[i], k.dw(r[i]), 1e-14 * std::abs(k.w(0.0)) / h) << K::kName;
+  }
 }
 
 TEST(Kernel, QuinticNormalisedWithExactGradientAndSupport) { check_kernel<sph::QuinticSpline>(1.3e-5); }
