@@ -354,7 +354,9 @@ class PairLoop final : public ForceEvaluator {
             dv = va - vb;
           });
       const int walls = static_cast<int>(row.end - row.fluid_end);
-      const PairSums wall = sum_pairs<kViscous, kCorrected, kContinuity, true>(
+      // Most rows have no wall entries: no call, whose reductions would cost
+      // about a block's work.
+      const PairSums wall = walls == 0 ? PairSums{} : sum_pairs<kViscous, kCorrected, kContinuity, true>(
           a, row.fluid_end, walls, entry(row.fluid_end),
           [&](const int* idx, int valid, const Vec& dx, const Vec& dy, const Vec&, const Vec&, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
