@@ -27,9 +27,15 @@ using simd::zero_past;
 // Each particle's fields the pair passes gather, packed in one 64-byte
 // record (sph/simd.hpp, gather_fields): the pair-geometry pass reads x, y,
 // m, the force pass m and the second half, the transport velocity's pass
-// V^2 = (m / rho)^2.
+// V^2 = (m / rho)^2. kQ holds the pressure's particle term q; with the
+// transport velocity it holds m again, and the pressure rides in the stress
+// record (T = A - p I below), so the force pass reads all it needs in two
+// four-field groups.
 enum Field : int { kX, kY, kM, kVol2, kU, kV, kInvRho, kQ, kRecord };
-// The transport velocity's A terms (qxx, qxy, qyx, qyy), a 32-byte record.
+// With the transport velocity, the particle terms of T = A - p I (A the
+// artificial stress; sph/transport_velocity.hpp): txx, txy, tyx, tyy, a
+// 32-byte record. The pressure-gradient forms are linear in their particle
+// terms, so one sum over T gives the pressure and div A terms together.
 constexpr int kStressRecord = 4;
 using PackedArray = std::vector<double, AlignedAllocator<double>>;
 
@@ -192,8 +198,9 @@ class PairLoop final : public ForceEvaluator {
 
   // The transport velocity's offset v~ - v = (dt/2) a_b (P.tu, P.tv; zero
   // for boundary particles, which move with their wall) and the artificial
-  // stress A = rho v (v~ - v) of every particle as the formulation's
-  // per-particle terms, one per component (sph/transport_velocity.hpp).
+  // stress A = rho v (v~ - v) of every particle, with the pressure as
+  // T = A - p I, as the formulation's per-particle terms, one per component
+  // (sph/transport_velocity.hpp).
   // grad_a W_ab is the pair geometry's.
   void transport_terms(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
@@ -223,12 +230,12 @@ class PairLoop final : public ForceEvaluator {
     for (int b = nf; b < n; ++b) P.tu[b] = P.tv[b] = 0.0;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i], mi = P.m[i];
-      double* q = &stress_[kStressRecord * i];  // qxx, qxy, qyx, qyy
-      q[0] = PressureGradient::particle_term(ru * P.tu[i], ir, mi);
-      q[1] = PressureGradient::particle_term(ru * P.tv[i], ir, mi);
-      q[2] = PressureGradient::particle_term(rv * P.tu[i], ir, mi);
-      q[3] = PressureGradient::particle_term(rv * P.tv[i], ir, mi);
+      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i], mi = P.m[i], p = P.p[i];
+      double* t = &stress_[kStressRecord * i];  // txx, txy, tyx, tyy of T = A - p I
+      t[0] = PressureGradient::particle_term(ru * P.tu[i] - p, ir, mi);
+      t[1] = PressureGradient::particle_term(ru * P.tv[i], ir, mi);
+      t[2] = PressureGradient::particle_term(rv * P.tu[i], ir, mi);
+      t[3] = PressureGradient::particle_term(rv * P.tv[i] - p, ir, mi);
     }
   }
 
@@ -246,7 +253,7 @@ class PairLoop final : public ForceEvaluator {
     r[kU] = P.u[i];
     r[kV] = P.v[i];
     r[kInvRho] = inv_rho_[i];
-    r[kQ] = PressureGradient::particle_term(P.p[i], inv_rho_[i], P.m[i]);
+    r[kQ] = Transport::kOn ? P.m[i] : PressureGradient::particle_term(P.p[i], inv_rho_[i], P.m[i]);
     const double vol = P.m[i] * inv_rho_[i];
     r[kVol2] = vol * vol;
   }
@@ -275,8 +282,10 @@ class PairLoop final : public ForceEvaluator {
       const int* idx = nb + k;
       const int valid = count - k;
       const size_t e = e0 + static_cast<size_t>(k);
-      const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
-      Vec mb([&](auto i) { return pack[kRecord * idx[i] + kM]; });
+      auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
+      Vec mb;  // with the transport velocity in the q slot (Field)
+      if constexpr (Transport::kOn) mb = qb;
+      else mb = Vec([&](auto i) { return pack[kRecord * idx[i] + kM]; });
       Vec dx = 0.0, dy = 0.0;
       if constexpr (kOffsets) {
         dx = xa - Vec([&](auto i) { return pack[kRecord * idx[i] + kX]; });
@@ -293,9 +302,11 @@ class PairLoop final : public ForceEvaluator {
         py = c.a10[a] * gx + c.a11[a] * gy + w * c.cy[a];
       }
       using PG = PressureGradient;
-      const Vec s = PG::pair_coefficient(qa, qb, ib, mb);
-      sx -= s * px;
-      sy -= s * py;
+      if constexpr (!Transport::kOn) {
+        const Vec s = PG::pair_coefficient(qa, qb, ib, mb);
+        sx -= s * px;
+        sy -= s * py;
+      }
       if constexpr (kViscous) {
         const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, Vec(q_.data() + e, simd::stdx::element_aligned));
         Vec du, dv;
@@ -304,11 +315,12 @@ class PairLoop final : public ForceEvaluator {
         ay += visc * dv;
       }
       if constexpr (Transport::kOn) {
-        // div A in the formulation's shape, -A in the place of p I.
-        const double* qa4 = &stress_[kStressRecord * a];
-        const auto [qxx, qxy, qyx, qyy] = gather_fields<kStressRecord, 0>(stress_.data(), idx);
-        sx += PG::pair_coefficient(qa4[0], qxx, ib, mb) * px + PG::pair_coefficient(qa4[1], qxy, ib, mb) * py;
-        sy += PG::pair_coefficient(qa4[2], qyx, ib, mb) * px + PG::pair_coefficient(qa4[3], qyy, ib, mb) * py;
+        // The pressure and div A in the formulation's shape: T = A - p I in
+        // the place of -p I.
+        const double* ta = &stress_[kStressRecord * a];
+        const auto [txx, txy, tyx, tyy] = gather_fields<kStressRecord, 0>(stress_.data(), idx);
+        sx += PG::pair_coefficient(ta[0], txx, ib, mb) * px + PG::pair_coefficient(ta[1], txy, ib, mb) * py;
+        sy += PG::pair_coefficient(ta[2], tyx, ib, mb) * px + PG::pair_coefficient(ta[3], tyy, ib, mb) * py;
       }
       if constexpr (kContinuity) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
       const Vec vol = mb * ib;
@@ -324,13 +336,16 @@ class PairLoop final : public ForceEvaluator {
   void add_corrected_self_pair(int a, double ma, double& ax, double& ay) const {
     using PG = PressureGradient;
     const double gx = k_.w(0.0) * correction_.cx[a], gy = k_.w(0.0) * correction_.cy[a];
-    const double ia = inv_rho_[a], qa = pack_[kRecord * a + kQ];
-    const double row = PG::row_factor(ia), s = PG::pair_coefficient(qa, qa, ia, ma);
-    double sx = -s * gx, sy = -s * gy;
+    const double ia = inv_rho_[a], row = PG::row_factor(ia);
+    double sx, sy;
     if constexpr (Transport::kOn) {
-      const double* q = &stress_[kStressRecord * a];  // qxx, qxy, qyx, qyy
-      sx += PG::pair_coefficient(q[0], q[0], ia, ma) * gx + PG::pair_coefficient(q[1], q[1], ia, ma) * gy;
-      sy += PG::pair_coefficient(q[2], q[2], ia, ma) * gx + PG::pair_coefficient(q[3], q[3], ia, ma) * gy;
+      const double* t = &stress_[kStressRecord * a];  // txx, txy, tyx, tyy of T = A - p I
+      sx = PG::pair_coefficient(t[0], t[0], ia, ma) * gx + PG::pair_coefficient(t[1], t[1], ia, ma) * gy;
+      sy = PG::pair_coefficient(t[2], t[2], ia, ma) * gx + PG::pair_coefficient(t[3], t[3], ia, ma) * gy;
+    } else {
+      const double qa = pack_[kRecord * a + kQ], s = PG::pair_coefficient(qa, qa, ia, ma);
+      sx = -s * gx;
+      sy = -s * gy;
     }
     ax += row * sx;
     ay += row * sy;
@@ -387,7 +402,7 @@ class PairLoop final : public ForceEvaluator {
   double tau_ = 0.0;  // the step dt of the transport velocity [s]
   Eigen::ArrayXd inv_rho_, seen_u_, seen_v_;  // per-particle scratch, sized once
   PackedArray pack_;    // kRecord doubles a particle (Field), sized once
-  PackedArray stress_;  // A's particle terms, kStressRecord a particle (transport velocity only)
+  PackedArray stress_;  // T = A - p I, kStressRecord terms a particle (transport velocity only)
   // Each list entry's pair geometry (entry e at [e]; pair_geometry()):
   // grad_a W_ab = (gx, gy), q = r dW/dr / (r^2 + eta h^2) (explicit viscosity
   // only), W_ab (gradient correction only).
