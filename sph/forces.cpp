@@ -282,7 +282,7 @@ class PairLoop final : public ForceEvaluator {
       const int* idx = nb + k;
       const int valid = count - k;
       const size_t e = e0 + static_cast<size_t>(k);
-      auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
+      const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
       Vec mb;  // with the transport velocity in the q slot (Field)
       if constexpr (Transport::kOn) mb = qb;
       else mb = Vec([&](auto i) { return pack[kRecord * idx[i] + kM]; });
@@ -292,7 +292,9 @@ class PairLoop final : public ForceEvaluator {
         dy = ya - Vec([&](auto i) { return pack[kRecord * idx[i] + kY]; });
         image_.apply(dx, dy);
       }
-      zero_past(mb, valid);  // entries past the row add exact zeros
+      // Entries past the row add exact zeros: through m_b, and through grad W
+      // (stored(), zero there) in the pressure-like terms, some of which have no m_b.
+      zero_past(mb, valid);
       const Vec gx = stored(gx_, e, valid), gy = stored(gy_, e, valid);
       Vec px = gx, py = gy;  // the gradient the pressure-like terms take
       if constexpr (kCorrected) {
