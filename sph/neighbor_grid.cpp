@@ -108,6 +108,21 @@ template <class T>
 #endif
 }
 
+// Copies exactly n >= 0 ints, whole 64-byte vectors and then a masked one:
+// nothing past to[n - 1] is written.
+[[gnu::always_inline]] inline void copy_exact(const int* from, int* to, int n) {
+#ifdef __AVX512F__
+  int i = 0;
+  for (; i + 16 <= n; i += 16) _mm512_storeu_si512(to + i, _mm512_loadu_si512(from + i));
+  if (i < n) {
+    const __mmask16 rest = static_cast<__mmask16>((1u << (n - i)) - 1);
+    _mm512_mask_storeu_epi32(to + i, rest, _mm512_maskz_loadu_epi32(rest, from + i));
+  }
+#else
+  std::copy(from, from + n, to);
+#endif
+}
+
 // For each of K particles k: writes idx[s] for the candidates s in [s0, s1)
 // whose positions lie within r2 of (xa[k], ya[k]), r_a - r_b = (xa - x[s] +
 // shift_x[s], ya - y[s] + shift_y[s]), but particle self[k], to
@@ -459,6 +474,13 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
     if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
+    // A pair's second row, built into a spare buffer, is copied into place
+    // only once the next rows are built: at once, the copy's loads would
+    // wait for the row's many overlapping stores to reach the cache. The
+    // two spare buffers alternate.
+    int spare = 0;
+    const int* pending = nullptr;
+    size_t pending_at = 0, pending_size = 0;
     for (int a = lo; a < hi;) {
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
       // The last few cells' candidates stay: particles sorted by a grid of
@@ -474,11 +496,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       const Candidates& cand = scratch.candidates[hit];
       const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
       if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
-      if (scratch.spare.size() < room) scratch.spare.resize(room * 9 / 8 + 64);
+      if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
       // Two rows at once when the next particle shares the cell and kind:
-      // the second row into `spare`, then after the first.
+      // the second row into a spare buffer, later after the first.
       const bool pair = a + 1 < hi && key_of_[a + 1] == key;
-      int* out[2] = {scratch.list.data(), scratch.spare.data()};
+      int* out[2] = {scratch.list.data(), scratch.spare[spare].data()};
       size_t ends[2] = {used, 0}, splits[2];
       const bool is_fluid = a < fluid;
       if (pair) {
@@ -494,13 +516,23 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       }
       list_split_[a] = splits[0];  // block-local for now
       list_start_[a + 1] = used = ends[0];
+      // The previous pair's second row, before these rows (exactly: the
+      // row after it is in place).
+      if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
+      pending = nullptr;
       if (pair) {
-        if (ends[1] > 0) copy_overrun(out[1], out[0] + used, static_cast<int>(ends[1]));
+        if (ends[1] > 0) {
+          pending = out[1];
+          pending_at = used;
+          pending_size = ends[1];
+          spare ^= 1;
+        }
         list_split_[a + 1] = used + splits[1];
         list_start_[a + 2] = used += ends[1];
       }
       a += pair ? 2 : 1;
     }
+    if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
     scratch.used = used;
 #pragma omp barrier
     // Thread 0's block starts the list: its buffer becomes the list (the old

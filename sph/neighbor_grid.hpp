@@ -198,7 +198,7 @@ class NeighborGrid {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
     std::array<Candidates, kCached> candidates;  // the last cells gathered
-    IntList spare;    // a second row built beside the first
+    std::array<IntList, 2> spare;  // second rows built beside the first, in turn
   };
 
   Box box_;
