@@ -273,7 +273,7 @@ size_t NeighborGrid::bytes() const {
   return scratch + list_.capacity() * sizeof(int) +
          (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
          (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
-          histogram_.capacity() + run_start_.capacity()) * sizeof(int) +
+          histogram_.capacity() + first_slot_.capacity() + run_start_.capacity()) * sizeof(int) +
          runs_.capacity() * sizeof(Run) +
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
 }
@@ -414,7 +414,10 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // thread counts its block's keys, and key k's slots go to the threads'
   // particles in thread order, so order_ is the serial sort's.
   // Buffers for the most threads the region can have, sized before it
-  // (one barrier fewer); each thread clears its own counts.
+  // (one barrier fewer); each thread clears its own counts. Thread 0's row
+  // buffer becomes the list, the other blocks copied after its rows: sized
+  // for the whole list now, a grown list reallocates it in the region (with
+  // a barrier more).
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -422,6 +425,16 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
 #endif
   if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
   histogram_.resize(static_cast<size_t>(team) * keys);
+  first_slot_.resize(static_cast<size_t>(team) * keys);
+  {
+    IntList& joined = thread_lists_[0].list;
+    const size_t expect = previous * 9 / 8 + kOverrun + 1024;
+    if (joined.size() < expect) {
+      joined.reserve(expect);  // exactly: no doubling
+      joined.resize(expect);
+    }
+  }
+  const size_t joined_size = thread_lists_[0].list.size();
 #pragma omp parallel num_threads(team)
   {
 #ifdef _OPENMP
@@ -436,22 +449,25 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
-#pragma omp single
+    // Each thread its own first slots from all counts (the same sums on
+    // every thread; no thread waits for one to do them), thread 0 the starts.
+    int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
     {
       int slot = 0;
       for (int k = 0; k < keys; ++k) {
-        start_[k] = slot;
+        if (t == 0) start_[k] = slot;
+        const int* c = histogram_.data() + k;
+        int mine = slot;
         for (int u = 0; u < threads; ++u) {
-          int& c = histogram_[static_cast<size_t>(u) * keys + k];
-          const int here = c;
-          c = slot;
-          slot += here;
+          if (u == t) mine = slot;
+          slot += c[static_cast<size_t>(u) * keys];
         }
+        next[k] = mine;
       }
-      start_[keys] = slot;
+      if (t == 0) start_[keys] = slot;
     }
     for (int i = lo; i < hi; ++i) {
-      const int s = count[key_of_[i]]++;
+      const int s = next[key_of_[i]]++;
       order_[s] = i;
       slot_of_[i] = s;
       x_sorted_[s] = x[i];
@@ -535,30 +551,38 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
     scratch.used = used;
 #pragma omp barrier
-    // Thread 0's block starts the list: its buffer becomes the list (the old
-    // list its buffer for the next build), and the other blocks follow it.
+    // The other blocks' rows after thread 0's, all threads copying an equal
+    // share of them and moving an equal share of their rows' offsets.
+    size_t entries = 0;
+    for (int u = 0; u < threads; ++u) entries += thread_lists_[u].used;
+    IntList& joined = thread_lists_[0].list;
+    if (joined_size < entries + kOverrun) {  // the same test on every thread
 #pragma omp single
-    {
-      size_t total = 0;
-      for (int u = 0; u < threads; ++u) total += thread_lists_[u].used;
-      list_.swap(thread_lists_[0].list);
-      // An eighth of headroom, so a later build with a few more pairs
-      // does not reallocate (no allocation once sizes settle).
-      if (total + kOverrun > list_.capacity()) list_.reserve((total + kOverrun) * 9 / 8);
-      list_.resize(total + kOverrun);
-      std::fill(list_.end() - kOverrun, list_.end(), 0);
+      joined.resize((entries + kOverrun) * 9 / 8);
     }
-    if (t > 0) {
-      size_t base = 0;
-      for (int u = 0; u < t; ++u) base += thread_lists_[u].used;
-      const IntList& mine = thread_lists_[t].list;
-      std::copy(mine.begin(), mine.begin() + static_cast<long>(used), list_.begin() + static_cast<long>(base));
-      for (int a = lo; a < hi; ++a) {
+    const size_t first = thread_lists_[0].used, rest = entries - first;
+    const size_t from = first + rest * t / threads, to = first + rest * (t + 1) / threads;
+    const int first_row = static_cast<int>(static_cast<long>(n) / threads);
+    const int rows_from = first_row + static_cast<int>(static_cast<long>(n - first_row) * t / threads);
+    const int rows_to = first_row + static_cast<int>(static_cast<long>(n - first_row) * (t + 1) / threads);
+    size_t base = first;  // where block u's rows go
+    for (int u = 1; u < threads; ++u) {
+      const IntList& block = thread_lists_[u].list;
+      const size_t b = std::max(from, base), e = std::min(to, base + thread_lists_[u].used);
+      if (b < e) std::copy(block.data() + (b - base), block.data() + (e - base), joined.data() + b);
+      const int u_lo = static_cast<int>(static_cast<long>(n) * u / threads);
+      const int u_hi = static_cast<int>(static_cast<long>(n) * (u + 1) / threads);
+      for (int a = std::max(rows_from, u_lo), a_end = std::min(rows_to, u_hi); a < a_end; ++a) {
         list_start_[a + 1] += base;
         list_split_[a] += base;
       }
+      base += thread_lists_[u].used;
     }
+    if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
   }
+  // Thread 0's buffer is the list now (the old list its buffer for the next
+  // build), kOverrun zeros after its rows.
+  list_.swap(thread_lists_[0].list);
 }
 
 }  // namespace sph

@@ -216,7 +216,8 @@ class NeighborGrid {
   // ones, so each cell's fluid and boundary particles form two slot ranges.
   std::vector<int> key_of_;    // key of each particle
   std::vector<int> start_;     // first slot of each key in order_, size 2 cells + 1
-  std::vector<int> histogram_; // per thread and key: count, then first slot
+  std::vector<int> histogram_; // per thread and key: count
+  std::vector<int> first_slot_;  // per thread and key: the next slot its particles take
   std::vector<int> order_;     // particle indices sorted by key (stable)
   std::vector<int> slot_of_;   // inverse of order_
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
