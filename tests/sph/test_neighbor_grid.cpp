@@ -190,6 +190,48 @@ void check_rows(bool periodic_x, bool periodic_y) {
   omp_set_num_threads(1);
 }
 
+// One grid rebuilt on positions with ever more pairs (the particles drawn
+// into a smaller part of the box each time): rows stay the reference's on
+// any thread count when the list outgrows the buffers sized from the last
+// build (they grow inside the build), and again when it shrinks.
+TEST(NeighborGrid, RowsInTheFixedOrderWhenTheListGrowsOrShrinks) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 3.0; box.y0 = 0; box.y1 = 2.0;
+  box.periodic_x = box.periodic_y = true;
+  const int n = 1200, fluid = 1000;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    sph::NeighborGrid grid(box, 0.2);
+    size_t last = 0;
+    for (double part : {1.0, 0.5, 0.3, 1.0}) {  // the share of each side the particles fill
+      std::mt19937 rng(17);
+      std::uniform_real_distribution<double> ux(box.x0, box.x0 + part * box.lx()), uy(box.y0, box.y0 + part * box.ly());
+      Eigen::ArrayXd x(n), y(n);
+      for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+      grid.build(x, y, fluid);
+      std::vector<int> splits;
+      const auto rows = reference_rows(box, grid, x, y, fluid, splits);
+      size_t total = 0;
+      for (int a = 0; a < n; ++a) {
+        const auto r = grid.row(a);
+        ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads, " << part;
+        ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
+        total += rows[a].size();
+      }
+      EXPECT_EQ(grid.pair_count(), total);
+      for (int k = 0; k < sph::NeighborGrid::kOverrun; ++k) {  // valid indices past the last row
+        const int b = grid.row(n - 1).end[k];
+        EXPECT_TRUE(b >= 0 && b < n) << k;
+      }
+      if (part < 1.0) {
+        EXPECT_GT(total, last * 2);  // the list outgrew the last one's buffers
+      }
+      last = total;
+    }
+  }
+  omp_set_num_threads(1);
+}
+
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicX) { check_rows(true, false); }
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicXY) { check_rows(true, true); }
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountClosedBox) { check_rows(false, false); }
