@@ -501,7 +501,8 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
       // The last few cells' candidates stay: particles sorted by a grid of
       // slightly other cells (the solver's, another skin) alternate
-      // between neighbouring cells of this one.
+      // between neighbouring cells of this one, up to the four a cell of
+      // the other grid overlaps.
       int hit = 0;
       while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
       if (hit == kCached) {

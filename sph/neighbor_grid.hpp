@@ -193,7 +193,7 @@ class NeighborGrid {
   };
 
  private:
-  static constexpr int kCached = 2;  // cells whose candidates a thread keeps
+  static constexpr int kCached = 4;  // cells whose candidates a thread keeps
   struct ThreadScratch {
     IntList list;     // this thread's rows; kept between builds
     size_t used = 0;  // entries of `list` the last build wrote
