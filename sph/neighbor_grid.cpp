@@ -552,32 +552,24 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
     scratch.used = used;
 #pragma omp barrier
-    // The other blocks' rows after thread 0's, all threads copying an equal
-    // share of them and moving an equal share of their rows' offsets.
-    size_t entries = 0;
-    for (int u = 0; u < threads; ++u) entries += thread_lists_[u].used;
+    // The other blocks' rows after thread 0's, each block's thread copying
+    // its own (still in its cache) and moving its rows' offsets.
+    size_t entries = 0, base = 0;
+    for (int u = 0; u < threads; ++u) {
+      if (u == t) base = entries;
+      entries += thread_lists_[u].used;
+    }
     IntList& joined = thread_lists_[0].list;
     if (joined_size < entries + kOverrun) {  // the same test on every thread
 #pragma omp single
       joined.resize((entries + kOverrun) * 9 / 8);
     }
-    const size_t first = thread_lists_[0].used, rest = entries - first;
-    const size_t from = first + rest * t / threads, to = first + rest * (t + 1) / threads;
-    const int first_row = static_cast<int>(static_cast<long>(n) / threads);
-    const int rows_from = first_row + static_cast<int>(static_cast<long>(n - first_row) * t / threads);
-    const int rows_to = first_row + static_cast<int>(static_cast<long>(n - first_row) * (t + 1) / threads);
-    size_t base = first;  // where block u's rows go
-    for (int u = 1; u < threads; ++u) {
-      const IntList& block = thread_lists_[u].list;
-      const size_t b = std::max(from, base), e = std::min(to, base + thread_lists_[u].used);
-      if (b < e) std::copy(block.data() + (b - base), block.data() + (e - base), joined.data() + b);
-      const int u_lo = static_cast<int>(static_cast<long>(n) * u / threads);
-      const int u_hi = static_cast<int>(static_cast<long>(n) * (u + 1) / threads);
-      for (int a = std::max(rows_from, u_lo), a_end = std::min(rows_to, u_hi); a < a_end; ++a) {
+    if (t > 0) {
+      std::copy(scratch.list.data(), scratch.list.data() + used, joined.data() + base);
+      for (int a = lo; a < hi; ++a) {
         list_start_[a + 1] += base;
         list_split_[a] += base;
       }
-      base += thread_lists_[u].used;
     }
     if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
   }
