@@ -108,6 +108,21 @@ template <class T>
 #endif
 }
 
+// Copies exactly n >= 0 ints, whole 64-byte vectors and then a masked one:
+// nothing past to[n - 1] is written.
+[[gnu::always_inline]] inline void copy_exact(const int* from, int* to, int n) {
+#ifdef __AVX512F__
+  int i = 0;
+  for (; i + 16 <= n; i += 16) _mm512_storeu_si512(to + i, _mm512_loadu_si512(from + i));
+  if (i < n) {
+    const __mmask16 rest = static_cast<__mmask16>((1u << (n - i)) - 1);
+    _mm512_mask_storeu_epi32(to + i, rest, _mm512_maskz_loadu_epi32(rest, from + i));
+  }
+#else
+  std::copy(from, from + n, to);
+#endif
+}
+
 // For each of K particles k: writes idx[s] for the candidates s in [s0, s1)
 // whose positions lie within r2 of (xa[k], ya[k]), r_a - r_b = (xa - x[s] +
 // shift_x[s], ya - y[s] + shift_y[s]), but particle self[k], to
@@ -258,7 +273,7 @@ size_t NeighborGrid::bytes() const {
   return scratch + list_.capacity() * sizeof(int) +
          (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
          (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
-          histogram_.capacity() + run_start_.capacity()) * sizeof(int) +
+          histogram_.capacity() + first_slot_.capacity() + run_start_.capacity()) * sizeof(int) +
          runs_.capacity() * sizeof(Run) +
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
 }
@@ -399,7 +414,10 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // thread counts its block's keys, and key k's slots go to the threads'
   // particles in thread order, so order_ is the serial sort's.
   // Buffers for the most threads the region can have, sized before it
-  // (one barrier fewer); each thread clears its own counts.
+  // (one barrier fewer); each thread clears its own counts. Thread 0's row
+  // buffer becomes the list, the other blocks copied after its rows: sized
+  // for the whole list now, a grown list reallocates it in the region (with
+  // a barrier more).
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -407,6 +425,16 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
 #endif
   if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
   histogram_.resize(static_cast<size_t>(team) * keys);
+  first_slot_.resize(static_cast<size_t>(team) * keys);
+  {
+    IntList& joined = thread_lists_[0].list;
+    const size_t expect = previous * 9 / 8 + kOverrun + 1024;
+    if (joined.size() < expect) {
+      joined.reserve(expect);  // exactly: no doubling
+      joined.resize(expect);
+    }
+  }
+  const size_t joined_size = thread_lists_[0].list.size();
 #pragma omp parallel num_threads(team)
   {
 #ifdef _OPENMP
@@ -421,22 +449,25 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
 #pragma omp barrier
-#pragma omp single
+    // Each thread its own first slots from all counts (the same sums on
+    // every thread; no thread waits for one to do them), thread 0 the starts.
+    int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
     {
       int slot = 0;
       for (int k = 0; k < keys; ++k) {
-        start_[k] = slot;
+        if (t == 0) start_[k] = slot;
+        const int* c = histogram_.data() + k;
+        int mine = slot;
         for (int u = 0; u < threads; ++u) {
-          int& c = histogram_[static_cast<size_t>(u) * keys + k];
-          const int here = c;
-          c = slot;
-          slot += here;
+          if (u == t) mine = slot;
+          slot += c[static_cast<size_t>(u) * keys];
         }
+        next[k] = mine;
       }
-      start_[keys] = slot;
+      if (t == 0) start_[keys] = slot;
     }
     for (int i = lo; i < hi; ++i) {
-      const int s = count[key_of_[i]]++;
+      const int s = next[key_of_[i]]++;
       order_[s] = i;
       slot_of_[i] = s;
       x_sorted_[s] = x[i];
@@ -459,11 +490,19 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
     if (scratch.list.size() < expect) scratch.list.resize(expect);
     size_t used = 0;
+    // A pair's second row, built into a spare buffer, is copied into place
+    // only once the next rows are built: at once, the copy's loads would
+    // wait for the row's many overlapping stores to reach the cache. The
+    // two spare buffers alternate.
+    int spare = 0;
+    const int* pending = nullptr;
+    size_t pending_at = 0, pending_size = 0;
     for (int a = lo; a < hi;) {
       const int key = key_of_[a], cell = key < cells ? key : key - cells;
       // The last few cells' candidates stay: particles sorted by a grid of
       // slightly other cells (the solver's, another skin) alternate
-      // between neighbouring cells of this one.
+      // between neighbouring cells of this one, up to the four a cell of
+      // the other grid overlaps.
       int hit = 0;
       while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
       if (hit == kCached) {
@@ -474,11 +513,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       const Candidates& cand = scratch.candidates[hit];
       const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
       if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
-      if (scratch.spare.size() < room) scratch.spare.resize(room * 9 / 8 + 64);
+      if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
       // Two rows at once when the next particle shares the cell and kind:
-      // the second row into `spare`, then after the first.
+      // the second row into a spare buffer, later after the first.
       const bool pair = a + 1 < hi && key_of_[a + 1] == key;
-      int* out[2] = {scratch.list.data(), scratch.spare.data()};
+      int* out[2] = {scratch.list.data(), scratch.spare[spare].data()};
       size_t ends[2] = {used, 0}, splits[2];
       const bool is_fluid = a < fluid;
       if (pair) {
@@ -494,39 +533,49 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
       }
       list_split_[a] = splits[0];  // block-local for now
       list_start_[a + 1] = used = ends[0];
+      // The previous pair's second row, before these rows (exactly: the
+      // row after it is in place).
+      if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
+      pending = nullptr;
       if (pair) {
-        if (ends[1] > 0) copy_overrun(out[1], out[0] + used, static_cast<int>(ends[1]));
+        if (ends[1] > 0) {
+          pending = out[1];
+          pending_at = used;
+          pending_size = ends[1];
+          spare ^= 1;
+        }
         list_split_[a + 1] = used + splits[1];
         list_start_[a + 2] = used += ends[1];
       }
       a += pair ? 2 : 1;
     }
+    if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
     scratch.used = used;
 #pragma omp barrier
-    // Thread 0's block starts the list: its buffer becomes the list (the old
-    // list its buffer for the next build), and the other blocks follow it.
+    // The other blocks' rows after thread 0's, each block's thread copying
+    // its own (still in its cache) and moving its rows' offsets.
+    size_t entries = 0, base = 0;
+    for (int u = 0; u < threads; ++u) {
+      if (u == t) base = entries;
+      entries += thread_lists_[u].used;
+    }
+    IntList& joined = thread_lists_[0].list;
+    if (joined_size < entries + kOverrun) {  // the same test on every thread
 #pragma omp single
-    {
-      size_t total = 0;
-      for (int u = 0; u < threads; ++u) total += thread_lists_[u].used;
-      list_.swap(thread_lists_[0].list);
-      // An eighth of headroom, so a later build with a few more pairs
-      // does not reallocate (no allocation once sizes settle).
-      if (total + kOverrun > list_.capacity()) list_.reserve((total + kOverrun) * 9 / 8);
-      list_.resize(total + kOverrun);
-      std::fill(list_.end() - kOverrun, list_.end(), 0);
+      joined.resize((entries + kOverrun) * 9 / 8);
     }
     if (t > 0) {
-      size_t base = 0;
-      for (int u = 0; u < t; ++u) base += thread_lists_[u].used;
-      const IntList& mine = thread_lists_[t].list;
-      std::copy(mine.begin(), mine.begin() + static_cast<long>(used), list_.begin() + static_cast<long>(base));
+      std::copy(scratch.list.data(), scratch.list.data() + used, joined.data() + base);
       for (int a = lo; a < hi; ++a) {
         list_start_[a + 1] += base;
         list_split_[a] += base;
       }
     }
+    if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
   }
+  // Thread 0's buffer is the list now (the old list its buffer for the next
+  // build), kOverrun zeros after its rows.
+  list_.swap(thread_lists_[0].list);
 }
 
 }  // namespace sph
