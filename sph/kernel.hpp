@@ -11,9 +11,24 @@
 
 namespace sph {
 
+// W(r) = w_scale() * w_shape(r) and dW/dr = dw_scale() * dw_shape(r) of a
+// kernel K that defines the four (its scale apart so that a pass over many
+// pairs can apply the constants once a row or fold them into its other
+// factors: the pair geometry pass of sph/forces.cpp).
+template <class K>
+struct KernelValues {
+  double w(double r) const { return self().w_scale() * self().w_shape(r); }
+  double dw(double r) const { return self().dw_scale() * self().dw_shape(r); }
+  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return self().w_scale() * self().w_shape(r); }
+  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return self().dw_scale() * self().dw_shape(r); }
+
+ private:
+  SPH_INLINE const K& self() const { return static_cast<const K&>(*this); }
+};
+
 // Quintic spline (Morris, Fox & Zhu 1997), support 3h, sigma = 7 / (478 pi h^2):
 //   W = sigma [(3-s)+^5 - 6 (2-s)+^5 + 15 (1-s)+^5], s = r/h, docs/physics.md eqs. (4)-(5).
-struct QuinticSpline {
+struct QuinticSpline : KernelValues<QuinticSpline> {
   static constexpr double kSupportFactor = 3.0;  // support radius / h
   static constexpr const char* kName = "quintic";
   double h, inv_h, sigma, support;
@@ -21,14 +36,6 @@ struct QuinticSpline {
   explicit QuinticSpline(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (478.0 * M_PI * h_ * h_)), support(3.0 * h_) {}
 
-  double w(double r) const { return w_scale() * w_shape(r); }
-  double dw(double r) const { return dw_scale() * dw_shape(r); }
-  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_scale() * w_shape(r); }
-  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_scale() * dw_shape(r); }
-
-  // W = w_scale * w_shape(r), dW/dr = dw_scale * dw_shape(r): a pass over
-  // many pairs applies the constants once a row or folds them into its other
-  // factors (the pair geometry pass of sph/forces.cpp).
   double w_scale() const { return sigma; }
   double dw_scale() const { return -5.0 * sigma * inv_h; }
   // Branch-free: each piece is max(0, k - s)^5, so the pair loop has no
@@ -61,7 +68,7 @@ struct QuinticSpline {
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012 scaling), support 2h,
 // W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), q = r / h; docs/physics.md eqs. (6)-(7),
 // citations in docs/references.md.
-struct WendlandC2 {
+struct WendlandC2 : KernelValues<WendlandC2> {
   static constexpr double kSupportFactor = 2.0;
   static constexpr const char* kName = "wendland_c2";
   double h, inv_h, sigma, support;
@@ -69,12 +76,6 @@ struct WendlandC2 {
   explicit WendlandC2(double h_)
       : h(h_), inv_h(1.0 / h_), sigma(7.0 / (4.0 * M_PI * h_ * h_)), support(2.0 * h_) {}
 
-  double w(double r) const { return w_scale() * w_shape(r); }
-  double dw(double r) const { return dw_scale() * dw_shape(r); }
-  SPH_INLINE simd::Vec w(const simd::Vec& r) const { return w_scale() * w_shape(r); }
-  SPH_INLINE simd::Vec dw(const simd::Vec& r) const { return dw_scale() * dw_shape(r); }
-
-  // W = w_scale * w_shape(r), dW/dr = dw_scale * dw_shape(r) (see QuinticSpline).
   double w_scale() const { return sigma; }
   double dw_scale() const { return -5.0 * sigma * inv_h; }
   template <class T>

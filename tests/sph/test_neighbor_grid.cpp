@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -155,6 +156,22 @@ std::vector<std::vector<int>> reference_rows(const sph::Box& box, const sph::Nei
   return rows;
 }
 
+// Checks every row of `grid` against reference_rows() (entries, order and
+// fluid part; `where` names the setup) and returns the rows' entries.
+size_t expect_reference_rows(const sph::Box& box, const sph::NeighborGrid& grid, const Eigen::ArrayXd& x,
+                             const Eigen::ArrayXd& y, int fluid, const std::string& where) {
+  std::vector<int> splits;
+  const auto rows = reference_rows(box, grid, x, y, fluid, splits);
+  size_t total = 0;
+  for (int a = 0; a < static_cast<int>(x.size()); ++a) {
+    const auto r = grid.row(a);
+    EXPECT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << where;
+    EXPECT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a << ", " << where;
+    total += rows[a].size();
+  }
+  return total;
+}
+
 // Rows hold exactly the reference's entries in the reference's order (the
 // order the pair sums run in), on any thread count.
 void check_rows(bool periodic_x, bool periodic_y) {
@@ -175,15 +192,7 @@ void check_rows(bool periodic_x, bool periodic_y) {
     omp_set_num_threads(threads);
     sph::NeighborGrid grid(box, 0.23);
     grid.build(x, y, fluid);
-    std::vector<int> splits;
-    const auto rows = reference_rows(box, grid, x, y, fluid, splits);
-    size_t total = 0;
-    for (int a = 0; a < n; ++a) {
-      const auto r = grid.row(a);
-      ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads";
-      ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
-      total += rows[a].size();
-    }
+    const size_t total = expect_reference_rows(box, grid, x, y, fluid, std::to_string(threads) + " threads");
     EXPECT_EQ(grid.pair_count(), total);
     EXPECT_GT(total, 20u * n);
   }
@@ -209,15 +218,8 @@ TEST(NeighborGrid, RowsInTheFixedOrderWhenTheListGrowsOrShrinks) {
       Eigen::ArrayXd x(n), y(n);
       for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
       grid.build(x, y, fluid);
-      std::vector<int> splits;
-      const auto rows = reference_rows(box, grid, x, y, fluid, splits);
-      size_t total = 0;
-      for (int a = 0; a < n; ++a) {
-        const auto r = grid.row(a);
-        ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads, " << part;
-        ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
-        total += rows[a].size();
-      }
+      const size_t total = expect_reference_rows(box, grid, x, y, fluid,
+                                                 std::to_string(threads) + " threads, part " + std::to_string(part));
       EXPECT_EQ(grid.pair_count(), total);
       for (int k = 0; k < sph::NeighborGrid::kOverrun; ++k) {  // valid indices past the last row
         const int b = grid.row(n - 1).end[k];
@@ -288,13 +290,7 @@ void check_edges(bool periodic_x, bool periodic_y, double lx, double ly, bool by
     for (const auto& [a, b] : brute_force(box, x, y, radius))
       if (a < fluid || b < fluid) expected.insert({a, b});
     EXPECT_EQ(listed, expected) << threads << " threads";
-    std::vector<int> splits;
-    const auto rows = reference_rows(box, grid, x, y, fluid, splits);
-    for (int a = 0; a < n; ++a) {
-      const auto r = grid.row(a);
-      ASSERT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << threads << " threads";
-      ASSERT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a;
-    }
+    expect_reference_rows(box, grid, x, y, fluid, std::to_string(threads) + " threads");
     EXPECT_GT(listed.size(), 10u * n);
   }
   omp_set_num_threads(1);
