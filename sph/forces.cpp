@@ -288,8 +288,9 @@ class PairLoop final : public ForceEvaluator {
       else mb = Vec([&](auto i) { return pack[kRecord * idx[i] + kM]; });
       Vec dx = 0.0, dy = 0.0;
       if constexpr (kOffsets) {
-        dx = xa - Vec([&](auto i) { return pack[kRecord * idx[i] + kX]; });
-        dy = ya - Vec([&](auto i) { return pack[kRecord * idx[i] + kY]; });
+        [[maybe_unused]] const auto [xb, yb, m_unused, vol2] = gather_fields<kRecord, kX>(pack, idx);
+        dx = xa - xb;
+        dy = ya - yb;
         image_.apply(dx, dy);
       }
       // Entries past the row add exact zeros: through m_b, and through grad W
