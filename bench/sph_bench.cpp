@@ -13,10 +13,12 @@
 //   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
 //              rebuilt only once a particle has moved half the skin)
 //   rebuilds / step = rebuilds / steps timed
-//   one rebuild / step  = time of one forced list rebuild (the fastest of five
-//                         segments) / time of one step without a rebuild (the
-//                         mean over the timed steps that did not rebuild,
-//                         fastest segment)
+//   skin / support = the skin of the run's lists after the timed steps (with
+//                    sph.skin: adaptive, the one its last rebuild chose)
+//   one rebuild / step  = time of one forced rebuild of lists with that skin
+//                         (the fastest of five segments) / time of one step
+//                         without a rebuild (the mean over the timed steps
+//                         that did not rebuild, fastest segment)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run
 //                   spends rebuilding, over its time without rebuilds
 //   reorder / step      = one sort of the fluid particles by cell plus the list
@@ -33,7 +35,7 @@
 //                       [--case NAME] [--shuffle] [--skin adaptive|FRACTION]
 //                       [--set key=value]...
 // --skin replays every timed step's positions through a second neighbour grid
-// with that skin (NeighborGrid::Skin; the run itself keeps its fixed 0.1)
+// with that skin (NeighborGrid::Skin; the run itself keeps its sph.skin)
 // and prints a second table:
 //   rebuilds / step = the replay grid's rebuilds / steps timed
 //   entries / run's = its list entries over the run's, both averaged over
@@ -118,6 +120,7 @@ struct Row {
   // The --skin replay grid: rebuilds, mean entries (and the run's), time.
   long replay_rebuilds = 0;
   double replay_entries = 0, run_entries = 0, replay_s = 0, replay_skin = 0;
+  double skin = 0;  // the run's skin after the timed steps [supports]
   double build_s = 0, reorder_s = 0, publish_s = 0;
   int state_every = 0, reorder_every = 0;
   char integrator[16] = {};
@@ -160,7 +163,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     replay.emplace(sim.setup().box, sim.support(), *replay_skin);
     for (int k = 0; k < 2; ++k) replay->build(P.x, P.y, P.fluid);  // both row buffers sized
   }
-  sph::NeighborGrid run_lists(sim.setup().box, sim.support());  // the run's kind, for its entries
+  sph::NeighborGrid run_lists(sim.setup().box, sim.support(), sim.neighbor_skin_policy());  // the run's kind, for its entries
   // The budget in five segments; the fastest segment's time per step is
   // reported (this VM's speed drifts by +-15 % over seconds), and its time
   // per step over the steps that did not rebuild.
@@ -208,8 +211,11 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   getrusage(RUSAGE_SELF, &usage);
   r.peak_bytes = usage.ru_maxrss * 1024.0;  // before the grid below adds its own lists
 
-  // Neighbour search alone: forced rebuilds of the run's own kind of lists.
-  sph::NeighborGrid grid(sim.setup().box, sim.support());
+  // Neighbour search alone: forced rebuilds of the run's own lists, at the
+  // skin its grid has after the timed steps (adaptive: the skin its last
+  // rebuild chose).
+  r.skin = sim.neighbor_skin() / sim.support();
+  sph::NeighborGrid grid(sim.setup().box, sim.support(), r.skin);
   grid.build(P.x, P.y, P.fluid);
   r.build_s = 1e300;
   for (int segment = 0; segment < 5; ++segment) {  // the fastest of five, as the steps
@@ -338,8 +344,9 @@ int main(int argc, char** argv) {
   }
   std::printf("| case | particles | h/dx | integrator | order | threads | steps timed | particle-updates/s "
               "| pair interactions/s | ns / particle / step | peak bytes / particle | rebuilds "
-              "| rebuilds / step | one rebuild / step | rebuild share | reorder / step | publish / step |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| rebuilds / step | skin / support | one rebuild / step | rebuild share | reorder / step "
+              "| publish / step |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
   std::vector<std::string> replay_rows;
   for (const auto& name : cases)
@@ -353,11 +360,11 @@ int main(int argc, char** argv) {
         }
         const double updates = r.particles / r.step_s;
         const double per_step = static_cast<double>(r.rebuilds) / r.steps;
-        std::printf("| %s | %d | %g | %s | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.3f | %.2f | %.1f %% "
+        std::printf("| %s | %d | %g | %s | %s | %d | %d | %.3g | %.3g | %.0f | %.0f | %ld | %.3f | %.3f | %.2f | %.1f %% "
                     "| %.2f %% | %.3f %% |\n",
                     name.c_str(), r.particles, r.h_over_dx, r.integrator, r.order, r.threads, r.steps, updates,
                     r.list_entries * r.evaluations / r.step_s, 1e9 / updates,
-                    (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, per_step,
+                    (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, per_step, r.skin,
                     r.build_s / r.quiet_step_s, 100 * per_step * r.build_s / r.quiet_step_s,
                     100 * r.reorder_s / (r.step_s * r.reorder_every),
                     100 * r.publish_s / (r.step_s * r.state_every));

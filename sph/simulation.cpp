@@ -53,10 +53,7 @@ Simulation::Simulation(const Config& config)
     config_.sph.transport_pressure = config_.resolved_transport_pressure();  // and the p_b
   forces_ = make_force_evaluator(config_.sph, force_params(config_, setup_.h, c_), setup_.box,
                                  setup_.solids);
-  NeighborGrid::Skin skin;
-  skin.fraction = config_.sph.skin_fraction;
-  skin.adaptive = config_.sph.skin == SkinKind::Adaptive;
-  grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support(), skin);
+  grid_ = std::make_unique<NeighborGrid>(setup_.box, forces_->support(), neighbor_skin_policy());
   if (config_.sph.reorder_every > 0) reorder_by_cell();
   evaluate(setup_.particles);
   if (config_.time.dt) {
@@ -68,6 +65,13 @@ Simulation::Simulation(const Config& config)
                         (implicit ? " s (min of 0.25 h/c, 0.25 sqrt(h/|f|); time.viscous: implicit)"
                                   : " s (min of 0.25 h/c, 0.25 sqrt(h/|f|), 0.125 h^2/nu)"));
   }
+}
+
+NeighborGrid::Skin Simulation::neighbor_skin_policy() const {
+  NeighborGrid::Skin skin;
+  skin.fraction = config_.sph.skin_fraction;
+  skin.adaptive = config_.sph.skin == SkinKind::Adaptive;
+  return skin;
 }
 
 void Simulation::evaluate(Particles& P) {

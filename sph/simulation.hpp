@@ -86,6 +86,10 @@ class Simulation {
 
   // Neighbour-list builds so far, reorders by cell (each builds) so far (tests).
   long neighbor_list_builds() const { return grid_->builds(); }
+  // The neighbour lists' skin policy (sph.skin, sph.skin_fraction) and
+  // their current skin [m] (benchmarks time rebuilds of the run's own lists).
+  NeighborGrid::Skin neighbor_skin_policy() const;
+  double neighbor_skin() const { return grid_->skin(); }
   long reorders() const { return reorders_; }
   // The implicit viscous steps so far (time.viscous: implicit; zero otherwise).
   const ViscousStats& viscous_stats() const { return viscous_; }

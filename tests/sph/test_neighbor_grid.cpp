@@ -195,6 +195,12 @@ void check_rows(bool periodic_x, bool periodic_y) {
     const size_t total = expect_reference_rows(box, grid, x, y, fluid, std::to_string(threads) + " threads");
     EXPECT_EQ(grid.pair_count(), total);
     EXPECT_GT(total, 20u * n);
+    // A second build of the same grid (its buffers sized by the first).
+    Eigen::ArrayXd x2 = x, y2 = y;
+    for (int i = 0; i < n; i += 3) x2[i] = std::clamp(x2[i] + 0.05, box.x0, box.x1);
+    grid.build(x2, y2, fluid);
+    EXPECT_EQ(grid.pair_count(),
+              expect_reference_rows(box, grid, x2, y2, fluid, std::to_string(threads) + " threads, rebuilt"));
   }
   omp_set_num_threads(1);
 }
