@@ -3,10 +3,14 @@
 // cycle on every x86 core since the Pentium), and the throughput, in the
 // pair loops' own vector type (sph/simd.hpp), of fused multiply-adds, square
 // roots and divisions. Independent chains keep every pipeline busy, so each
-// figure is the limit that operation alone would set.
+// figure is the limit that operation alone would set. Also what OpenMP's
+// fork and join cost: an empty parallel loop, and a barrier, on one thread
+// and on the whole team (a pass over the particles pays one region).
 //
 //   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
 #include "sph/simd.hpp"
+
+#include <omp.h>
 
 #include <chrono>
 #include <cstdio>
@@ -61,6 +65,31 @@ void vector_chains(long reps, Op op) {
 
 }  // namespace
 
+// Seconds one empty `parallel for` over `threads` iterations takes (kind
+// 0), or one barrier inside a region (kind 1: a region of 64 barriers, less
+// a region's cost, over 64), on `threads` threads.
+double omp_cost(double budget, int threads, int kind) {
+  omp_set_num_threads(threads);
+  static double sink[64];
+  const auto region = [&](long reps) {
+    for (long r = 0; r < reps; ++r) {
+#pragma omp parallel for schedule(static)
+      for (int i = 0; i < threads; ++i) sink[i] += 1.0;
+    }
+  };
+  const double per_region = 1.0 / rate(budget, 1, region);
+  if (kind == 0) return per_region;
+  const double per_barriers = 1.0 / rate(budget, 1, [](long reps) {
+    for (long r = 0; r < reps; ++r) {
+#pragma omp parallel
+      for (int k = 0; k < 64; ++k) {
+#pragma omp barrier
+      }
+    }
+  });
+  return (per_barriers - per_region) / 64;
+}
+
 int main(int argc, char** argv) {
   double budget = 0.5;
   for (int i = 1; i < argc; ++i) {
@@ -86,5 +115,13 @@ int main(int argc, char** argv) {
   std::printf("| fused multiply-add, %d doubles a vector | %.3g flop/s | %.2f flop |\n", lanes, fma, fma / hz);
   std::printf("| square root (+ 1 add), %d doubles a vector | %.3g /s | %.2f |\n", lanes, sqrt, sqrt / hz);
   std::printf("| division, %d doubles a vector | %.3g /s | %.2f |\n", lanes, div, div / hz);
+  const int team = omp_get_max_threads();
+  for (int threads : {1, team}) {
+    const double region = omp_cost(budget, threads, 0), barrier = omp_cost(budget, threads, 1);
+    std::printf("| OpenMP parallel loop (fork and join), %d thread(s) | %.3g us | %.0f cycles |\n", threads,
+                1e6 * region, region * hz);
+    std::printf("| OpenMP barrier, %d thread(s) | %.3g us | %.0f cycles |\n", threads, 1e6 * barrier, barrier * hz);
+    if (team == 1) break;
+  }
   return 0;
 }

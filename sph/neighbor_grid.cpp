@@ -448,7 +448,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     std::fill(count, count + keys, 0);
     const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
     for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
+    // (No barriers in a team of one: each costs a futex system call even
+    // then, docs/performance.md "Parallel regions on one thread".)
+    if (threads > 1) {
 #pragma omp barrier
+    }
     // Each thread its own first slots from all counts (the same sums on
     // every thread; no thread waits for one to do them), thread 0 the starts.
     int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
@@ -476,7 +480,9 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     // The sorted positions in their cells' images (the runs' shifts assume them).
     if (moved)
       for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
+    if (threads > 1) {
 #pragma omp barrier
+    }
 
     // Rows of the block into this thread's buffer: the fluid part over the
     // block's fluid slots, then (fluid particles only) its boundary slots,
@@ -551,7 +557,9 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     }
     if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
     scratch.used = used;
+    if (threads > 1) {
 #pragma omp barrier
+    }
     // The other blocks' rows after thread 0's, each block's thread copying
     // its own (still in its cache) and moving its rows' offsets.
     size_t entries = 0, base = 0;
