@@ -3,6 +3,7 @@
 #include "sph/gradient_correction.hpp"
 #include "sph/implicit_viscosity.hpp"
 #include "sph/kernel.hpp"
+#include "sph/parallel.hpp"
 #include "sph/pressure_gradient.hpp"
 #include "sph/transport_velocity.hpp"
 #include "sph/viscosity.hpp"
@@ -70,21 +71,23 @@ class PairLoop final : public ForceEvaluator {
     pack_.resize(kRecord * n);  // no-op once sized
     // The records' first half now (the density pass reads it); the second
     // where the particle terms are set.
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      double* r = &pack_[kRecord * i];
-      r[kX] = P.x[i];
-      r[kY] = P.y[i];
-      r[kM] = P.m[i];
-      r[kVol2] = 0.0;  // set with the particle terms
-    }
+    for_blocks(n, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        double* r = &pack_[kRecord * i];
+        r[kX] = P.x[i];
+        r[kY] = P.y[i];
+        r[kM] = P.m[i];
+        r[kVol2] = 0.0;  // set with the particle terms
+      }
+    });
     const bool summation = prm_.density == DensityMethod::Summation;
     summation ? pair_geometry<true>(P, grid) : pair_geometry<false>(P, grid);
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < P.fluid; ++a) {
-      P.p[a] = prm_.eos.pressure(P.rho[a]);
-      set_particle_terms(P, a, P.u[a], P.v[a]);
-    }
+    for_blocks(P.fluid, [&](int lo, int hi) {
+      for (int a = lo; a < hi; ++a) {
+        P.p[a] = prm_.eos.pressure(P.rho[a]);
+        set_particle_terms(P, a, P.u[a], P.v[a]);
+      }
+    });
     update_boundary(P, grid);
     if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data(), w_.data(), gx_.data(), gy_.data());
     if constexpr (Transport::kOn) transport_terms(P, grid);
@@ -121,6 +124,13 @@ class PairLoop final : public ForceEvaluator {
       if (entries > v->capacity()) v->reserve(entries * 9 / 8);  // headroom: no reallocation each rebuild
       v->resize(entries);
     }
+    for_blocks(P.fluid, [&](int lo, int hi) { pair_geometry_rows<kSummation>(P, grid, lo, hi); });
+  }
+
+  // pair_geometry() of the fluid rows [lo, hi).
+  template <bool kSummation>
+  [[gnu::noinline]] void pair_geometry_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) {
+    const bool keep_q = prm_.explicit_viscosity, keep_w = prm_.gradient_correction;
     const int* first = grid.row(0).begin;  // entry e of the list is first[e]
     const Kernel kern = k_;  // a local copy, not reloaded after each store
     const double w0 = kern.w(0.0), eps_h2 = eps_h2_, w_scale = kern.w_scale(), dw_scale = kern.dw_scale();
@@ -136,8 +146,7 @@ class PairLoop final : public ForceEvaluator {
       return (box_.periodic_x && !(xa - box_.x0 >= margin && box_.x1 - xa >= margin)) ||
              (box_.periodic_y && !(ya - box_.y0 >= margin && box_.y1 - ya >= margin));
     };
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < P.fluid; ++a) {
+    for (int a = lo; a < hi; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);
@@ -188,12 +197,13 @@ class PairLoop final : public ForceEvaluator {
   void update_boundary(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
     const WallContext<Kernel> ctx = context();
-#pragma omp parallel for schedule(static)
-    for (int w = nf; w < n; ++w) {
-      double seen_u, seen_v;
-      Wall::update(ctx, P, grid, w, seen_u, seen_v);
-      set_particle_terms(P, w, seen_u, seen_v);
-    }
+    for_blocks(n - nf, [&](int lo, int hi) {
+      for (int w = nf + lo; w < nf + hi; ++w) {
+        double seen_u, seen_v;
+        Wall::update(ctx, P, grid, w, seen_u, seen_v);
+        set_particle_terms(P, w, seen_u, seen_v);
+      }
+    });
   }
 
   // The transport velocity's offset v~ - v = (dt/2) a_b (P.tu, P.tv; zero
@@ -205,12 +215,27 @@ class PairLoop final : public ForceEvaluator {
   void transport_terms(Particles& P, const NeighborGrid& grid) {
     const int nf = P.fluid, n = P.size();
     stress_.resize(kStressRecord * n);  // no-op once sized
+    for_blocks(nf, [&](int lo, int hi) { background_push_rows(P, grid, lo, hi); });
+    for (int b = nf; b < n; ++b) P.tu[b] = P.tv[b] = 0.0;
+    for_blocks(n, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i], mi = P.m[i], p = P.p[i];
+        double* t = &stress_[kStressRecord * i];  // txx, txy, tyx, tyy of T = A - p I
+        t[0] = PressureGradient::particle_term(ru * P.tu[i] - p, ir, mi);
+        t[1] = PressureGradient::particle_term(ru * P.tv[i], ir, mi);
+        t[2] = PressureGradient::particle_term(rv * P.tu[i], ir, mi);
+        t[3] = PressureGradient::particle_term(rv * P.tv[i] - p, ir, mi);
+      }
+    });
+  }
+
+  // The transport velocity's v~ - v = (dt/2) a_b of the fluid rows [lo, hi).
+  [[gnu::noinline]] void background_push_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) const {
     const double *m = P.m.data(), *inv_rho = inv_rho_.data();
     const double* pack = pack_.data();
     const int* first = grid.row(0).begin;
     const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < nf; ++a) {
+    for (int a = lo; a < hi; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const int* nb = row.begin;
       const int count = static_cast<int>(row.end - row.begin);  // fluid and boundary
@@ -226,16 +251,6 @@ class PairLoop final : public ForceEvaluator {
       }
       P.tu[a] = scale * reduce(sx);
       P.tv[a] = scale * reduce(sy);
-    }
-    for (int b = nf; b < n; ++b) P.tu[b] = P.tv[b] = 0.0;
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const double ru = P.rho[i] * P.u[i], rv = P.rho[i] * P.v[i], ir = inv_rho_[i], mi = P.m[i], p = P.p[i];
-      double* t = &stress_[kStressRecord * i];  // txx, txy, tyx, tyy of T = A - p I
-      t[0] = PressureGradient::particle_term(ru * P.tu[i] - p, ir, mi);
-      t[1] = PressureGradient::particle_term(ru * P.tv[i], ir, mi);
-      t[2] = PressureGradient::particle_term(rv * P.tu[i], ir, mi);
-      t[3] = PressureGradient::particle_term(rv * P.tv[i] - p, ir, mi);
     }
   }
 
@@ -356,13 +371,22 @@ class PairLoop final : public ForceEvaluator {
 
   template <bool kViscous, bool kCorrected, bool kContinuity>
   void accelerate(Particles& P, const NeighborGrid& grid) const {
+    const int nf = P.fluid;
+    for_blocks(nf, [&](int lo, int hi) { accelerate_rows<kViscous, kCorrected, kContinuity>(P, grid, lo, hi); });
+    const int n = P.size();
+    for (int b = nf; b < n; ++b) {
+      P.ax[b] = P.ay[b] = P.drho[b] = P.residual[b] = P.grad_cx[b] = P.grad_cy[b] = 0.0;
+    }
+  }
+
+  // accelerate() of the fluid rows [lo, hi).
+  template <bool kViscous, bool kCorrected, bool kContinuity>
+  [[gnu::noinline]] void accelerate_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) const {
     const int* first = grid.row(0).begin;
     auto entry = [&](const int* part) { return static_cast<size_t>(part - first); };
-    const int nf = P.fluid;
     const double *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
     const WallContext<Kernel> ctx = context();
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < nf; ++a) {
+    for (int a = lo; a < hi; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const double ua = P.u[a], va = P.v[a];
       PairSums fluid = sum_pairs<kViscous, kCorrected, kContinuity, false>(
@@ -389,10 +413,6 @@ class PairLoop final : public ForceEvaluator {
       P.grad_cy[a] = by;
       P.wall_ax[a] = wall.ax;  // kept apart for the drag on the solid
       P.wall_ay[a] = wall.ay;
-    }
-    const int n = P.size();
-    for (int b = nf; b < n; ++b) {
-      P.ax[b] = P.ay[b] = P.drho[b] = P.residual[b] = P.grad_cx[b] = P.grad_cy[b] = 0.0;
     }
   }
 

@@ -1,0 +1,35 @@
+// Passes over the particles on the OpenMP team, in contiguous blocks of
+// the range, one a thread. With one thread the pass runs in place, outside
+// any parallel region: GCC's libgomp makes a futex system call at every
+// join and barrier even for a team of one, about 1 us on the development
+// VM, and a force evaluation has seven passes (docs/performance.md,
+// "Parallel regions on one thread"). Each iteration must write only its own
+// slots: the result is then the same on any thread count, bit for bit.
+#pragma once
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace sph {
+
+// Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [0, n), one a
+// thread of the team, or rows(0, n) with one thread. The hot passes give
+// it a member function over [lo, hi) (compiled once, its own locals in
+// registers), the light ones their loop in a lambda.
+template <class Rows>
+inline void for_blocks(int n, const Rows& rows) {
+#ifdef _OPENMP
+  if (omp_get_max_threads() > 1) {
+#pragma omp parallel
+    {
+      const long t = omp_get_thread_num(), threads = omp_get_num_threads();
+      rows(static_cast<int>(n * t / threads), static_cast<int>(n * (t + 1) / threads));
+    }
+    return;
+  }
+#endif
+  rows(0, n);
+}
+
+}  // namespace sph
