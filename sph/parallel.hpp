@@ -13,23 +13,36 @@
 
 namespace sph {
 
-// Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [0, n), one a
-// thread of the team, or rows(0, n) with one thread. The hot passes give
-// it a member function over [lo, hi) (compiled once, its own locals in
-// registers), the light ones their loop in a lambda.
+// rows(lo, hi), compiled once: one thread and a team run the same code, so
+// their results agree to the last bit (two inlined copies of a loop may be
+// contracted into fused multiply-adds differently).
 template <class Rows>
-inline void for_blocks(int n, const Rows& rows) {
+[[gnu::noinline]] void run_rows(const Rows& rows, int lo, int hi) {
+  rows(lo, hi);
+}
+
+// Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [begin, end),
+// one a thread of the team, or rows(begin, end) with one thread. The hot
+// passes give it a member function over [lo, hi) (compiled once, its own
+// locals in registers), the light ones their loop in a lambda.
+template <class Rows>
+inline void for_blocks(int begin, int end, const Rows& rows) {
 #ifdef _OPENMP
   if (omp_get_max_threads() > 1) {
 #pragma omp parallel
     {
-      const long t = omp_get_thread_num(), threads = omp_get_num_threads();
-      rows(static_cast<int>(n * t / threads), static_cast<int>(n * (t + 1) / threads));
+      const long n = end - begin, t = omp_get_thread_num(), threads = omp_get_num_threads();
+      run_rows(rows, begin + static_cast<int>(n * t / threads), begin + static_cast<int>(n * (t + 1) / threads));
     }
     return;
   }
 #endif
-  rows(0, n);
+  run_rows(rows, begin, end);
+}
+
+template <class Rows>
+inline void for_blocks(int n, const Rows& rows) {
+  for_blocks(0, n, rows);
 }
 
 }  // namespace sph

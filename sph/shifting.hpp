@@ -12,6 +12,7 @@
 #pragma once
 
 #include "sph/domain.hpp"
+#include "sph/parallel.hpp"
 #include "sph/particles.hpp"
 
 #include <algorithm>
@@ -27,19 +28,20 @@ struct ParticleShifting {
   // evaluation (P.grad_cx, P.grad_cy) over a step of dt.
   void apply(Particles& P, double dt) const {
     const double cap = 0.2 * h, cap2 = cap * cap;
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < P.fluid; ++a) {
-      const double d = coefficient * h * std::sqrt(P.u[a] * P.u[a] + P.v[a] * P.v[a]) * dt;
-      double sx = -d * P.grad_cx[a], sy = -d * P.grad_cy[a];
-      const double s2 = sx * sx + sy * sy;
-      if (s2 > cap2) {
-        const double scale = cap / std::sqrt(s2);
-        sx *= scale;
-        sy *= scale;
+    for_blocks(0, P.fluid, [&](int lo, int hi) {
+      for (int a = lo; a < hi; ++a) {
+        const double d = coefficient * h * std::sqrt(P.u[a] * P.u[a] + P.v[a] * P.v[a]) * dt;
+        double sx = -d * P.grad_cx[a], sy = -d * P.grad_cy[a];
+        const double s2 = sx * sx + sy * sy;
+        if (s2 > cap2) {
+          const double scale = cap / std::sqrt(s2);
+          sx *= scale;
+          sy *= scale;
+        }
+        P.x[a] += sx;
+        P.y[a] += sy;
       }
-      P.x[a] += sx;
-      P.y[a] += sy;
-    }
+    });
   }
 };
 
