@@ -435,155 +435,164 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     }
   }
   const size_t joined_size = thread_lists_[0].list.size();
-#pragma omp parallel num_threads(team)
-  {
+  // One thread: the phases in place, outside any parallel region (whose
+  // join costs a futex system call even for a team of one).
+  if (team == 1) {
+    build_part(x.data(), y.data(), n, fluid, previous, joined_size, 0, 1);
+  } else {
 #ifdef _OPENMP
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-    const int threads = 1, t = 0;
+#pragma omp parallel num_threads(team)
+    build_part(x.data(), y.data(), n, fluid, previous, joined_size, omp_get_thread_num(), omp_get_num_threads());
 #endif
-    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
-    int* count = histogram_.data() + static_cast<size_t>(t) * keys;
-    std::fill(count, count + keys, 0);
-    const bool moved = sort_keys(x.data(), y.data(), lo, hi, fluid);
-    for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
-    // (No barriers in a team of one: each costs a futex system call even
-    // then, docs/performance.md "Parallel regions on one thread".)
-    if (threads > 1) {
-#pragma omp barrier
-    }
-    // Each thread its own first slots from all counts (the same sums on
-    // every thread; no thread waits for one to do them), thread 0 the starts.
-    int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
-    {
-      int slot = 0;
-      for (int k = 0; k < keys; ++k) {
-        if (t == 0) start_[k] = slot;
-        const int* c = histogram_.data() + k;
-        int mine = slot;
-        for (int u = 0; u < threads; ++u) {
-          if (u == t) mine = slot;
-          slot += c[static_cast<size_t>(u) * keys];
-        }
-        next[k] = mine;
-      }
-      if (t == 0) start_[keys] = slot;
-    }
-    for (int i = lo; i < hi; ++i) {
-      const int s = next[key_of_[i]]++;
-      order_[s] = i;
-      slot_of_[i] = s;
-      x_sorted_[s] = x[i];
-      y_sorted_[s] = y[i];
-    }
-    // The sorted positions in their cells' images (the runs' shifts assume them).
-    if (moved)
-      for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
-    if (threads > 1) {
-#pragma omp barrier
-    }
-
-    // Rows of the block into this thread's buffer: the fluid part over the
-    // block's fluid slots, then (fluid particles only) its boundary slots,
-    // both gathered into one contiguous candidate array per cell, reused
-    // while consecutive particles share a cell.
-    ThreadScratch& scratch = thread_lists_[t];
-    for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
-    int victim = 0;  // the cache entry a new cell takes, round robin
-    const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
-    const double r2 = support2_;
-    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
-    if (scratch.list.size() < expect) scratch.list.resize(expect);
-    size_t used = 0;
-    // A pair's second row, built into a spare buffer, is copied into place
-    // only once the next rows are built: at once, the copy's loads would
-    // wait for the row's many overlapping stores to reach the cache. The
-    // two spare buffers alternate.
-    int spare = 0;
-    const int* pending = nullptr;
-    size_t pending_at = 0, pending_size = 0;
-    for (int a = lo; a < hi;) {
-      const int key = key_of_[a], cell = key < cells ? key : key - cells;
-      // The last few cells' candidates stay: particles sorted by a grid of
-      // slightly other cells (the solver's, another skin) alternate
-      // between neighbouring cells of this one, up to the four a cell of
-      // the other grid overlaps.
-      int hit = 0;
-      while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
-      if (hit == kCached) {
-        hit = victim;
-        victim = (victim + 1) % kCached;
-        gather(cell, scratch.candidates[hit]);
-      }
-      const Candidates& cand = scratch.candidates[hit];
-      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
-      if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
-      if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
-      // Two rows at once when the next particle shares the cell and kind:
-      // the second row into a spare buffer, later after the first.
-      const bool pair = a + 1 < hi && key_of_[a + 1] == key;
-      int* out[2] = {scratch.list.data(), scratch.spare[spare].data()};
-      size_t ends[2] = {used, 0}, splits[2];
-      const bool is_fluid = a < fluid;
-      if (pair) {
-        if (cand.shifted)
-          rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-        else
-          rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-      } else {
-        if (cand.shifted)
-          rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-        else
-          rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-      }
-      list_split_[a] = splits[0];  // block-local for now
-      list_start_[a + 1] = used = ends[0];
-      // The previous pair's second row, before these rows (exactly: the
-      // row after it is in place).
-      if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
-      pending = nullptr;
-      if (pair) {
-        if (ends[1] > 0) {
-          pending = out[1];
-          pending_at = used;
-          pending_size = ends[1];
-          spare ^= 1;
-        }
-        list_split_[a + 1] = used + splits[1];
-        list_start_[a + 2] = used += ends[1];
-      }
-      a += pair ? 2 : 1;
-    }
-    if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
-    scratch.used = used;
-    if (threads > 1) {
-#pragma omp barrier
-    }
-    // The other blocks' rows after thread 0's, each block's thread copying
-    // its own (still in its cache) and moving its rows' offsets.
-    size_t entries = 0, base = 0;
-    for (int u = 0; u < threads; ++u) {
-      if (u == t) base = entries;
-      entries += thread_lists_[u].used;
-    }
-    IntList& joined = thread_lists_[0].list;
-    if (joined_size < entries + kOverrun) {  // the same test on every thread
-#pragma omp single
-      joined.resize((entries + kOverrun) * 9 / 8);
-    }
-    if (t > 0) {
-      std::copy(scratch.list.data(), scratch.list.data() + used, joined.data() + base);
-      for (int a = lo; a < hi; ++a) {
-        list_start_[a + 1] += base;
-        list_split_[a] += base;
-      }
-    }
-    if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
   }
   // Thread 0's buffer is the list now (the old list its buffer for the next
   // build), kOverrun zeros after its rows.
   list_.swap(thread_lists_[0].list);
+}
+
+// Thread t of `threads`' share of build(): the sort's phases over its block
+// of particles, then its block's rows, joined into thread 0's buffer.
+void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous,
+                              size_t joined_size, int t, int threads) {
+  const int cells = cell_count(), keys = 2 * cells;
+  const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
+  const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+  int* count = histogram_.data() + static_cast<size_t>(t) * keys;
+  std::fill(count, count + keys, 0);
+  const bool moved = sort_keys(x, y, lo, hi, fluid);
+  for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
+  // (No barriers in a team of one: each costs a futex system call even
+  // then, docs/performance.md "Parallel regions on one thread".)
+  if (threads > 1) {
+#pragma omp barrier
+  }
+  // Each thread its own first slots from all counts (the same sums on
+  // every thread; no thread waits for one to do them), thread 0 the starts.
+  int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
+  {
+    int slot = 0;
+    for (int k = 0; k < keys; ++k) {
+      if (t == 0) start_[k] = slot;
+      const int* c = histogram_.data() + k;
+      int mine = slot;
+      for (int u = 0; u < threads; ++u) {
+        if (u == t) mine = slot;
+        slot += c[static_cast<size_t>(u) * keys];
+      }
+      next[k] = mine;
+    }
+    if (t == 0) start_[keys] = slot;
+  }
+  for (int i = lo; i < hi; ++i) {
+    const int s = next[key_of_[i]]++;
+    order_[s] = i;
+    slot_of_[i] = s;
+    x_sorted_[s] = x[i];
+    y_sorted_[s] = y[i];
+  }
+  // The sorted positions in their cells' images (the runs' shifts assume them).
+  if (moved)
+    for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
+  if (threads > 1) {
+#pragma omp barrier
+  }
+
+  // Rows of the block into this thread's buffer: the fluid part over the
+  // block's fluid slots, then (fluid particles only) its boundary slots,
+  // both gathered into one contiguous candidate array per cell, reused
+  // while consecutive particles share a cell.
+  ThreadScratch& scratch = thread_lists_[t];
+  for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
+  int victim = 0;  // the cache entry a new cell takes, round robin
+  const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
+  const double r2 = support2_;
+  const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
+  if (scratch.list.size() < expect) scratch.list.resize(expect);
+  size_t used = 0;
+  // A pair's second row, built into a spare buffer, is copied into place
+  // only once the next rows are built: at once, the copy's loads would
+  // wait for the row's many overlapping stores to reach the cache. The
+  // two spare buffers alternate.
+  int spare = 0;
+  const int* pending = nullptr;
+  size_t pending_at = 0, pending_size = 0;
+  for (int a = lo; a < hi;) {
+    const int key = key_of_[a], cell = key < cells ? key : key - cells;
+    // The last few cells' candidates stay: particles sorted by a grid of
+    // slightly other cells (the solver's, another skin) alternate
+    // between neighbouring cells of this one, up to the four a cell of
+    // the other grid overlaps.
+    int hit = 0;
+    while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
+    if (hit == kCached) {
+      hit = victim;
+      victim = (victim + 1) % kCached;
+      gather(cell, scratch.candidates[hit]);
+    }
+    const Candidates& cand = scratch.candidates[hit];
+    const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
+    if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
+    if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
+    // Two rows at once when the next particle shares the cell and kind:
+    // the second row into a spare buffer, later after the first.
+    const bool pair = a + 1 < hi && key_of_[a + 1] == key;
+    int* out[2] = {scratch.list.data(), scratch.spare[spare].data()};
+    size_t ends[2] = {used, 0}, splits[2];
+    const bool is_fluid = a < fluid;
+    if (pair) {
+      if (cand.shifted)
+        rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      else
+        rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+    } else {
+      if (cand.shifted)
+        rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      else
+        rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+    }
+    list_split_[a] = splits[0];  // block-local for now
+    list_start_[a + 1] = used = ends[0];
+    // The previous pair's second row, before these rows (exactly: the
+    // row after it is in place).
+    if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
+    pending = nullptr;
+    if (pair) {
+      if (ends[1] > 0) {
+        pending = out[1];
+        pending_at = used;
+        pending_size = ends[1];
+        spare ^= 1;
+      }
+      list_split_[a + 1] = used + splits[1];
+      list_start_[a + 2] = used += ends[1];
+    }
+    a += pair ? 2 : 1;
+  }
+  if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
+  scratch.used = used;
+  if (threads > 1) {
+#pragma omp barrier
+  }
+  // The other blocks' rows after thread 0's, each block's thread copying
+  // its own (still in its cache) and moving its rows' offsets.
+  size_t entries = 0, base = 0;
+  for (int u = 0; u < threads; ++u) {
+    if (u == t) base = entries;
+    entries += thread_lists_[u].used;
+  }
+  IntList& joined = thread_lists_[0].list;
+  if (joined_size < entries + kOverrun) {  // the same test on every thread
+#pragma omp single
+    joined.resize((entries + kOverrun) * 9 / 8);
+  }
+  if (t > 0) {
+    std::copy(scratch.list.data(), scratch.list.data() + used, joined.data() + base);
+    for (int a = lo; a < hi; ++a) {
+      list_start_[a + 1] += base;
+      list_split_[a] += base;
+    }
+  }
+  if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
 }
 
 }  // namespace sph

@@ -258,6 +258,9 @@ class NeighborGrid {
   bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
   // Cell `cell`'s candidates from the sorted order into c.
   void gather(int cell, Candidates& c) const;
+  // Thread t of `threads`' part of build() (in a parallel region, or alone).
+  void build_part(const double* x, const double* y, int n, int fluid, size_t previous, size_t joined_size, int t,
+                  int threads);
 };
 
 }  // namespace sph
