@@ -1,5 +1,6 @@
 #include "sph/neighbor_grid.hpp"
 
+#include "sph/parallel.hpp"
 #include "sph/simd.hpp"
 
 #include <algorithm>
@@ -435,16 +436,8 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     }
   }
   const size_t joined_size = thread_lists_[0].list.size();
-  // One thread: the phases in place, outside any parallel region (whose
-  // join costs a futex system call even for a team of one).
-  if (team == 1) {
-    build_part(x.data(), y.data(), n, fluid, previous, joined_size, 0, 1);
-  } else {
-#ifdef _OPENMP
-#pragma omp parallel num_threads(team)
-    build_part(x.data(), y.data(), n, fluid, previous, joined_size, omp_get_thread_num(), omp_get_num_threads());
-#endif
-  }
+  // One thread: the phases in place, outside any parallel region (sph/parallel.hpp).
+  on_team([&](int t, int threads) { build_part(x.data(), y.data(), n, fluid, previous, joined_size, t, threads); });
   // Thread 0's buffer is the list now (the old list its buffer for the next
   // build), kOverrun zeros after its rows.
   list_.swap(thread_lists_[0].list);
@@ -461,11 +454,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   std::fill(count, count + keys, 0);
   const bool moved = sort_keys(x, y, lo, hi, fluid);
   for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
-  // (No barriers in a team of one: each costs a futex system call even
-  // then, docs/performance.md "Parallel regions on one thread".)
-  if (threads > 1) {
-#pragma omp barrier
-  }
+  team_barrier(threads);
   // Each thread its own first slots from all counts (the same sums on
   // every thread; no thread waits for one to do them), thread 0 the starts.
   int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
@@ -493,9 +482,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   // The sorted positions in their cells' images (the runs' shifts assume them).
   if (moved)
     for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
-  if (threads > 1) {
-#pragma omp barrier
-  }
+  team_barrier(threads);
 
   // Rows of the block into this thread's buffer: the fluid part over the
   // block's fluid slots, then (fluid particles only) its boundary slots,
@@ -570,9 +557,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   }
   if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
   scratch.used = used;
-  if (threads > 1) {
-#pragma omp barrier
-  }
+  team_barrier(threads);
   // The other blocks' rows after thread 0's, each block's thread copying
   // its own (still in its cache) and moving its rows' offsets.
   size_t entries = 0, base = 0;

@@ -1,5 +1,6 @@
 // Passes over the particles on the OpenMP team, in contiguous blocks of
-// the range, one a thread. With one thread the pass runs in place, outside
+// the range, one a thread, and the team itself for passes with barriers
+// (the list rebuild). With one thread the pass runs in place, outside
 // any parallel region: GCC's libgomp makes a futex system call at every
 // join and barrier even for a team of one, about 1 us on the development
 // VM, and a force evaluation has seven passes (docs/performance.md,
@@ -21,23 +22,38 @@ template <class Rows>
   rows(lo, hi);
 }
 
+// part(t, threads) on every thread t of the OpenMP team, or part(0, 1) in
+// place with one thread, outside any parallel region.
+template <class Part>
+inline void on_team(const Part& part) {
+#ifdef _OPENMP
+  if (omp_get_max_threads() > 1) {
+#pragma omp parallel
+    part(omp_get_thread_num(), omp_get_num_threads());
+    return;
+  }
+#endif
+  part(0, 1);
+}
+
+// A barrier of the team on_team() runs; none in a team of one, where it
+// would cost a futex call and wait for nobody.
+inline void team_barrier([[maybe_unused]] int threads) {
+  if (threads > 1) {
+#pragma omp barrier
+  }
+}
+
 // Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [begin, end),
 // one a thread of the team, or rows(begin, end) with one thread. The hot
 // passes give it a member function over [lo, hi) (compiled once, its own
 // locals in registers), the light ones their loop in a lambda.
 template <class Rows>
 inline void for_blocks(int begin, int end, const Rows& rows) {
-#ifdef _OPENMP
-  if (omp_get_max_threads() > 1) {
-#pragma omp parallel
-    {
-      const long n = end - begin, t = omp_get_thread_num(), threads = omp_get_num_threads();
-      run_rows(rows, begin + static_cast<int>(n * t / threads), begin + static_cast<int>(n * (t + 1) / threads));
-    }
-    return;
-  }
-#endif
-  run_rows(rows, begin, end);
+  on_team([&](int t, int threads) {
+    const long n = end - begin;
+    run_rows(rows, begin + static_cast<int>(n * t / threads), begin + static_cast<int>(n * (t + 1) / threads));
+  });
 }
 
 template <class Rows>
