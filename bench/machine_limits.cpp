@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace {
 
@@ -70,7 +71,7 @@ void vector_chains(long reps, Op op) {
 // a region's cost, over 64), on `threads` threads.
 double omp_cost(double budget, int threads, int kind) {
   omp_set_num_threads(threads);
-  static double sink[64];
+  std::vector<double> sink(threads);  // one slot a thread: no shared writes
   const auto region = [&](long reps) {
     for (long r = 0; r < reps; ++r) {
 #pragma omp parallel for schedule(static)
