@@ -153,10 +153,17 @@ class PairLoop final : public ForceEvaluator {
       const double xa = x[a], ya = y[a];
       const bool image = near_periodic_edge(xa, ya);
       Vec rho = 0.0;
-      for (int k = 0; k < count; k += kLanes) {
+      // Full blocks store whole; the row's last, partial block masks its
+      // stores (the entries past it are the next row's) and its density term.
+      auto block = [&](int k, auto tail) {
+        constexpr bool kTail = decltype(tail)::value;
         const int* idx = nb + k;
         const size_t e = static_cast<size_t>(idx - first);
-        const int valid = count - k;  // stores masked at the row's end: the entries past it are the next row's
+        const int valid = count - k;
+        auto store = [&](const Vec& v, double* p) {
+          if constexpr (kTail) simd::store_valid(v, p, valid);
+          else v.copy_to(p, simd::stdx::element_aligned);
+        };
         [[maybe_unused]] const auto [xb, yb, mb, unset] = gather_fields<kRecord, kX>(pack, idx);
         Vec dx = xa - xb, dy = ya - yb;
         if (image) image_.apply(dx, dy);
@@ -164,22 +171,26 @@ class PairLoop final : public ForceEvaluator {
         const Vec r = sqrt(r2);  // W and dW/dr of the same r share their powers
         if (kSummation || keep_w) {
           const Vec w_shape = kern.w_shape(r);  // W / w_scale
-          if (keep_w) simd::store_valid(w_scale * w_shape, w_out + e, valid);
+          if (keep_w) store(w_scale * w_shape, w_out + e);
           if constexpr (kSummation) {
             Vec term = mb * w_shape;
-            zero_past(term, valid);
+            if constexpr (kTail) zero_past(term, valid);
             rho += term;
           }
         }
         // One division gives both 1/r and 1/(r^2 + eta h^2): with
         // g = (dW/dr) / (r (r^2 + eta h^2)), (dW/dr) / r = g (r^2 + eta h^2) and q = g r^2.
         const Vec t = r2 + eps_h2;
-        const Vec g = (dw_scale * kern.dw_shape(r)) / (r * t);
+        const Vec inv = dw_scale / (r * t);  // of r alone: it runs beside the kernel's powers, not after them
+        const Vec g = kern.dw_shape(r) * inv;
         const Vec f = g * t;  // grad_a W_ab = f (dx, dy)
-        simd::store_valid(f * dx, gx + e, valid);
-        simd::store_valid(f * dy, gy + e, valid);
-        if (keep_q) simd::store_valid(g * r2, q + e, valid);
-      }
+        store(f * dx, gx + e);
+        store(f * dy, gy + e);
+        if (keep_q) store(g * r2, q + e);
+      };
+      int k = 0;
+      for (; k + kLanes <= count; k += kLanes) block(k, std::false_type{});
+      if (k < count) block(k, std::true_type{});
       if constexpr (kSummation) P.rho[a] = m[a] * w0 + w_scale * reduce(rho);
     }
   }

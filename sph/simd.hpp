@@ -39,9 +39,8 @@ SPH_INLINE void fill_past(Vec& v, int valid, double value) {
 
 SPH_INLINE void zero_past(Vec& v, int valid) { fill_past(v, valid, 0.0); }
 
-// Stores lanes i < valid of v to p[0..valid), leaving p[valid..kLanes) alone.
-// A masked store on every block: a branch for full blocks would let the
-// compiler split the loop and contract the caller's sums differently.
+// Stores lanes i < valid of v to p[0..valid), leaving p[valid..kLanes) alone:
+// a row's last, partial block (the entries past it are the next row's).
 SPH_INLINE void store_valid(const Vec& v, double* p, int valid) {
   stdx::where(!past(valid), v).copy_to(p, stdx::element_aligned);
 }
@@ -58,7 +57,10 @@ SPH_INLINE std::array<Vec, 4> gather_fields(const double* records, const int* id
   static_assert(kStride % 4 == 0 && kFirst % 4 == 0 && kFirst + 4 <= kStride);
 #if defined(__AVX__)  // Vec is one 256-bit register; records 32-byte aligned
   using V4 = double __attribute__((vector_size(32), may_alias));
-  auto row = [&](int i) { return *reinterpret_cast<const V4*>(records + kStride * idx[i] + kFirst); };
+  // An index is never negative: as unsigned it widens to 64 bits for free
+  // (a 32-bit load zero-extends), where int took a shift and a sign extension.
+  auto offset = [&](int i) { return kStride * static_cast<size_t>(static_cast<unsigned>(idx[i])) + kFirst; };
+  auto row = [&](int i) { return *reinterpret_cast<const V4*>(records + offset(i)); };
   const V4 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
   const V4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
   const V4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
