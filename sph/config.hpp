@@ -212,7 +212,7 @@ struct TimeConfig {
 
 struct OutputConfig {
   int state_every = 200;          // publish a state snapshot every N steps [-]
-  int diagnostics_every = 20;     // publish diagnostics every M steps [-]
+  int diagnostics_every = 20;     // publish diagnostics every M steps; the residual is computed on those (Simulation::advance) [-]
   int chunk_particles = 1500;     // particles per state chunk (~74 KB) [-]
   double run_info_period = 2.0;   // repeat run info every this many seconds [s]
   double progress_period = 2.0;   // progress line on stderr every this many seconds [s]

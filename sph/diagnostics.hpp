@@ -11,6 +11,8 @@ struct Diagnostics {
   double max_speed = 0;              // [m/s]
   double rho_min = 0, rho_max = 0;   // [kg/m^3]
   double max_density_variation = 0;  // max |rho - rho0| / rho0 [-]
+  // Of the particles' residual: in a Simulation, of the latest diagnostics
+  // step, the last step or (with shifting) any step (Simulation::advance).
   double residual_mean = 0;          // mean h |sum_b (m_b/rho_b) grad_a W_ab| [-]
   double residual_max = 0;           // max of the same [-]
   bool finite = true;                // no NaN or Inf in velocity or density

@@ -57,6 +57,7 @@ class PairLoop final : public ForceEvaluator {
   double support() const override { return k_.support; }
   double kernel(double r) const override { return k_.w(r); }
   void set_transport_step(double dt) override { tau_ = dt; }
+  void set_residual(bool on) override { residual_ = on; }
   ViscousSolve viscous_step(Particles& P, NeighborGrid& grid, double dt, double theta, double tolerance,
                             int max_iterations) override {
     grid.update(P.x, P.y, P.fluid);
@@ -91,18 +92,22 @@ class PairLoop final : public ForceEvaluator {
     update_boundary(P, grid);
     if (prm_.gradient_correction) correction_.update(k_, image_, P, grid, inv_rho_.data(), w_.data(), gx_.data(), gy_.data());
     if constexpr (Transport::kOn) transport_terms(P, grid);
-    with_flags(prm_.explicit_viscosity, prm_.gradient_correction, !summation, [&](auto visc, auto corr, auto cont) {
-      accelerate<decltype(visc)::value, decltype(corr)::value, decltype(cont)::value>(P, grid);
-    });
+    with_flags(
+        [&](auto visc, auto corr, auto cont, auto resid) {
+          accelerate<decltype(visc)::value, decltype(corr)::value, decltype(cont)::value, decltype(resid)::value>(P, grid);
+        },
+        prm_.explicit_viscosity, prm_.gradient_correction, !summation, residual_);
   }
 
  private:
-  // Calls f with three std::bool_constant of the flags: the run-time options
+  // Calls f with a std::bool_constant of each flag: the run-time options
   // become template arguments once per evaluation.
   template <class F>
-  static void with_flags(bool a, bool b, bool c, F&& f) {
-    auto pick = [](bool on, auto g) { on ? g(std::true_type{}) : g(std::false_type{}); };
-    pick(a, [&](auto ta) { pick(b, [&](auto tb) { pick(c, [&](auto tc) { f(ta, tb, tc); }); }); });
+  static void with_flags(F&& f) { f(); }
+  template <class F, class... Flags>
+  static void with_flags(F&& f, bool first, Flags... rest) {
+    auto next = [&](auto t) { with_flags([&](auto... ts) { f(t, ts...); }, rest...); };
+    first ? next(std::true_type{}) : next(std::false_type{});
   }
 
   // One pass over the fluid rows (fluid and boundary entries) that gives
@@ -294,8 +299,8 @@ class PairLoop final : public ForceEvaluator {
   // treatments' rel may take them, the fluid part's does not.
   // With kCorrected the pressure and div A terms take the corrected gradient
   // (83) of sph/gradient_correction.hpp; the self pair is added by accelerate.
-  // With kContinuity the continuity rate too.
-  template <bool kViscous, bool kCorrected, bool kContinuity, bool kOffsets, class RelativeVelocity>
+  // With kContinuity the continuity rate too, with kResidual the residual sums (bx, by).
+  template <bool kViscous, bool kCorrected, bool kContinuity, bool kResidual, bool kOffsets, class RelativeVelocity>
   PairSums sum_pairs(int a, const int* nb, int count, size_t e0, RelativeVelocity&& rel) const {
     const double* pack = pack_.data();
     const double* ra = pack + kRecord * a;
@@ -352,9 +357,11 @@ class PairLoop final : public ForceEvaluator {
         sy += PG::pair_coefficient(ta[2], tyx, ib, mb) * px + PG::pair_coefficient(ta[3], tyy, ib, mb) * py;
       }
       if constexpr (kContinuity) drho += mb * ((ua - ub) * gx + (va - vb) * gy);
-      const Vec vol = mb * ib;
-      bx += vol * gx;
-      by += vol * gy;
+      if constexpr (kResidual) {
+        const Vec vol = mb * ib;
+        bx += vol * gx;
+        by += vol * gy;
+      }
     }
     const double row = PressureGradient::row_factor(ia);
     return {reduce(ax) + row * reduce(sx), reduce(ay) + row * reduce(sy), reduce(drho), reduce(bx), reduce(by)};
@@ -380,10 +387,10 @@ class PairLoop final : public ForceEvaluator {
     ay += row * sy;
   }
 
-  template <bool kViscous, bool kCorrected, bool kContinuity>
+  template <bool kViscous, bool kCorrected, bool kContinuity, bool kResidual>
   void accelerate(Particles& P, const NeighborGrid& grid) const {
     const int nf = P.fluid;
-    for_blocks(nf, [&](int lo, int hi) { accelerate_rows<kViscous, kCorrected, kContinuity>(P, grid, lo, hi); });
+    for_blocks(nf, [&](int lo, int hi) { accelerate_rows<kViscous, kCorrected, kContinuity, kResidual>(P, grid, lo, hi); });
     const int n = P.size();
     for (int b = nf; b < n; ++b) {
       P.ax[b] = P.ay[b] = P.drho[b] = P.residual[b] = P.grad_cx[b] = P.grad_cy[b] = 0.0;
@@ -391,7 +398,7 @@ class PairLoop final : public ForceEvaluator {
   }
 
   // accelerate() of the fluid rows [lo, hi).
-  template <bool kViscous, bool kCorrected, bool kContinuity>
+  template <bool kViscous, bool kCorrected, bool kContinuity, bool kResidual>
   [[gnu::noinline]] void accelerate_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) const {
     const int* first = grid.row(0).begin;
     auto entry = [&](const int* part) { return static_cast<size_t>(part - first); };
@@ -400,7 +407,7 @@ class PairLoop final : public ForceEvaluator {
     for (int a = lo; a < hi; ++a) {
       const NeighborGrid::Row row = grid.row(a);
       const double ua = P.u[a], va = P.v[a];
-      PairSums fluid = sum_pairs<kViscous, kCorrected, kContinuity, false>(
+      PairSums fluid = sum_pairs<kViscous, kCorrected, kContinuity, kResidual, false>(
           a, row.begin, static_cast<int>(row.fluid_end - row.begin), entry(row.begin),
           [&](const int*, int, const Vec&, const Vec&, const Vec& ub, const Vec& vb, Vec& du, Vec& dv) {
             du = ua - ub;
@@ -409,7 +416,7 @@ class PairLoop final : public ForceEvaluator {
       const int walls = static_cast<int>(row.end - row.fluid_end);
       // Most rows have no wall entries: no call, whose reductions would cost
       // about a block's work.
-      const PairSums wall = walls == 0 ? PairSums{} : sum_pairs<kViscous, kCorrected, kContinuity, true>(
+      const PairSums wall = walls == 0 ? PairSums{} : sum_pairs<kViscous, kCorrected, kContinuity, kResidual, true>(
           a, row.fluid_end, walls, entry(row.fluid_end),
           [&](const int* idx, int valid, const Vec& dx, const Vec& dy, const Vec&, const Vec&, Vec& du, Vec& dv) {
             Wall::velocity_difference(ctx, P, a, seen_u, seen_v, idx, valid, dx, dy, du, dv);
@@ -418,10 +425,12 @@ class PairLoop final : public ForceEvaluator {
       P.ax[a] = fluid.ax + wall.ax + prm_.gx;
       P.ay[a] = fluid.ay + wall.ay + prm_.gy;
       P.drho[a] = fluid.drho + wall.drho;  // zero without kContinuity
-      const double bx = fluid.bx + wall.bx, by = fluid.by + wall.by;
-      P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
-      P.grad_cx[a] = bx;
-      P.grad_cy[a] = by;
+      if constexpr (kResidual) {
+        const double bx = fluid.bx + wall.bx, by = fluid.by + wall.by;
+        P.residual[a] = prm_.h * std::sqrt(bx * bx + by * by);
+        P.grad_cx[a] = bx;
+        P.grad_cy[a] = by;
+      }
       P.wall_ax[a] = wall.ax;  // kept apart for the drag on the solid
       P.wall_ay[a] = wall.ay;
     }
@@ -434,6 +443,7 @@ class PairLoop final : public ForceEvaluator {
   std::vector<Solid> solids_;
   double eps_h2_;
   double tau_ = 0.0;  // the step dt of the transport velocity [s]
+  bool residual_ = true;  // set_residual()
   Eigen::ArrayXd inv_rho_, seen_u_, seen_v_;  // per-particle scratch, sized once
   PackedArray pack_;    // kRecord doubles a particle (Field), sized once
   PackedArray stress_;  // T = A - p I, kStressRecord terms a particle (transport velocity only)

@@ -57,6 +57,11 @@ class ForceEvaluator {
   // Fills p, ax, ay, drho, residual (and rho for summation density, boundary
   // values for the wall treatment) from positions, velocities and densities.
   virtual void evaluate(Particles& particles, NeighborGrid& grid) = 0;
+  // Whether the next evaluations fill residual, grad_cx and grad_cy (the sum
+  // of (m_b/rho_b) grad_a W_ab: a diagnostic, and the shifting's input); on
+  // until set. Off, they keep the values of the last evaluation that filled
+  // them, and the force pass skips a quarter of its multiplications.
+  virtual void set_residual(bool on) = 0;
   // Kernel support radius [m].
   virtual double support() const = 0;
   // Kernel value at r, for diagnostics and tests.

@@ -103,6 +103,12 @@ void Simulation::reorder_by_cell() {
   ++reorders_;
 }
 
+bool Simulation::fills_residual(double dt) const {
+  const bool last = config_.time.t_end - t_ == dt;  // as advance() lands on t_end
+  return config_.sph.regularisation == RegularisationKind::Shifting || last ||
+         (step_ + 1) % config_.output.diagnostics_every == 0;
+}
+
 void Simulation::advance() {
   // Between steps, so no integrator holds per-particle state: a function of
   // the step count and the positions, which a resumed run repeats.
@@ -121,6 +127,7 @@ void Simulation::advance() {
   int calls = 0;
   Particles& P = setup_.particles;
   forces_->set_transport_step(transport_step(dt));
+  forces_->set_residual(fills_residual(dt));
   const bool implicit = config_.time.viscous == ViscousKind::Implicit;
   if (implicit) forces_->lag_walls(P, *grid_);  // v_w of the step's start (sph/implicit_viscosity.hpp)
   integrator_->step(P, dt, [&](Particles& Q) {
@@ -128,6 +135,7 @@ void Simulation::advance() {
     evaluate(Q);
   });
   if (implicit) viscous_step(P, dt);
+  forces_->set_residual(true);  // restore() and the callers' own evaluations fill it
   if (rebuild && !ends_evaluated) grid_->build(P.x, P.y, P.fluid);
   last_dt_ = dt;
   ++step_;

@@ -52,9 +52,14 @@ class Simulation {
  public:
   explicit Simulation(const Config& config);
 
-  // One time step; the last one is shortened to land on t_end. With
-  // time.viscous: implicit, throws ViscousSolveError if the viscous solve
-  // does not converge (the state is then the step's, unfinished).
+  // One time step; the last one is shortened to land on t_end. The
+  // particles' residual and grad_cx, grad_cy (the sum of (m_b/rho_b) grad_a
+  // W_ab) are filled on the steps that read them: every step with
+  // sph.regularisation: shifting, else the diagnostics steps (a multiple of
+  // output.diagnostics_every) and the last; between those they keep the
+  // values of the latest such step. With time.viscous: implicit, throws
+  // ViscousSolveError if the viscous solve does not converge (the state is
+  // then the step's, unfinished).
   void advance();
   bool finished() const { return t_ >= config_.time.t_end; }
 
@@ -101,6 +106,8 @@ class Simulation {
 
  private:
   void evaluate(Particles& particles);
+  // Whether the step of dt from the current state fills the residual (see advance()).
+  bool fills_residual(double dt) const;
   // The transport velocity's step (sph/transport_velocity.hpp, v~ - v =
   // (tau/2) a_b): dt, but at most the explicit viscous limit 0.125 h^2 / nu,
   // so the implicit viscous step, whose dt exceeds it, regularises the

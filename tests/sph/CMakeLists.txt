@@ -3,7 +3,7 @@ sphlcm_test(test_sph_unit
           test_config.cpp test_pair_terms.cpp test_lattice.cpp test_threads.cpp
           test_cell_reorder.cpp test_taylor_green.cpp test_cavity.cpp test_transport_velocity.cpp
           test_custom.cpp test_stokes_cavity.cpp test_implicit_viscosity.cpp test_gradient_correction.cpp
-          test_simd.cpp test_parallel.cpp
+          test_simd.cpp test_parallel.cpp test_residual_steps.cpp
   LIBS sph sph_reference)
 sphlcm_test(test_sph_channel SOURCES test_channel.cpp LIBS sph)
 sphlcm_test(test_sph_validation SOURCES test_channel_validation.cpp test_lattice_validation.cpp
