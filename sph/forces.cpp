@@ -257,16 +257,24 @@ class PairLoop final : public ForceEvaluator {
       const int count = static_cast<int>(row.end - row.begin);  // fluid and boundary
       const size_t e0 = static_cast<size_t>(row.begin - first);
       const double inv_ma = 1.0 / m[a], va = m[a] * inv_rho[a], va2_over_ma = va * va * inv_ma;
-      Vec sx = 0.0, sy = 0.0;
-      for (int k = 0; k < count; k += kLanes) {
+      // Two pairs of sums taking alternate blocks: with one, each block's
+      // adds wait on the previous block's, and the pass has little else to do.
+      Vec sx0 = 0.0, sy0 = 0.0, sx1 = 0.0, sy1 = 0.0;
+      auto block = [&](int k, Vec& sx, Vec& sy) {
         const int* idx = nb + k;
-        const Vec vb2([&](auto i) { return pack[kRecord * idx[i] + kVol2]; });
+        const Vec vb2([&](auto i) { return pack[kRecord * static_cast<size_t>(static_cast<unsigned>(idx[i])) + kVol2]; });
         const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb2);
         sx += c * stored(gx_, e0 + k, count - k);
         sy += c * stored(gy_, e0 + k, count - k);
+      };
+      int k = 0;
+      for (; k + kLanes < count; k += 2 * kLanes) {
+        block(k, sx0, sy0);
+        block(k + kLanes, sx1, sy1);
       }
-      P.tu[a] = scale * reduce(sx);
-      P.tv[a] = scale * reduce(sy);
+      if (k < count) block(k, sx0, sy0);
+      P.tu[a] = scale * reduce(sx0 + sx1);
+      P.tv[a] = scale * reduce(sy0 + sy1);
     }
   }
 
@@ -342,7 +350,7 @@ class PairLoop final : public ForceEvaluator {
         sy -= s * py;
       }
       if constexpr (kViscous) {
-        const Vec visc = morris_viscous_coefficient(mb, ia, ib, nu, Vec(q_.data() + e, simd::stdx::element_aligned));
+        const Vec visc = morris_viscous_coefficient_over_nu(mb, ia, ib, Vec(q_.data() + e, simd::stdx::element_aligned));
         Vec du, dv;
         rel(idx, valid, dx, dy, ub, vb, du, dv);
         ax += visc * du;
@@ -364,7 +372,7 @@ class PairLoop final : public ForceEvaluator {
       }
     }
     const double row = PressureGradient::row_factor(ia);
-    return {reduce(ax) + row * reduce(sx), reduce(ay) + row * reduce(sy), reduce(drho), reduce(bx), reduce(by)};
+    return {nu * reduce(ax) + row * reduce(sx), nu * reduce(ay) + row * reduce(sy), reduce(drho), reduce(bx), reduce(by)};
   }
 
   // The self pair b = a of the corrected pressure and div A terms: grad^ W_aa

@@ -17,4 +17,11 @@ T morris_viscous_coefficient(T mb, double inv_rhoa, T inv_rhob, double nu, T q) 
   return mb * nu * (inv_rhoa + inv_rhob) * q;
 }
 
+// The same over nu: nu is one value for the whole fluid, so the force pass
+// (sph/forces.cpp) multiplies a row's sum by it once instead of every pair.
+template <class T>
+T morris_viscous_coefficient_over_nu(T mb, double inv_rhoa, T inv_rhob, T q) {
+  return mb * (inv_rhoa + inv_rhob) * q;
+}
+
 }  // namespace sph
