@@ -134,8 +134,8 @@ void Simulation::advance() {
     if (rebuild && ends_evaluated && ++calls == last_call) grid_->build(Q.x, Q.y, Q.fluid);
     evaluate(Q);
   });
-  if (implicit) viscous_step(P, dt);
   forces_->set_residual(true);  // restore() and the callers' own evaluations fill it
+  if (implicit) viscous_step(P, dt);  // may throw: after the reset
   if (rebuild && !ends_evaluated) grid_->build(P.x, P.y, P.fluid);
   last_dt_ = dt;
   ++step_;
