@@ -262,7 +262,7 @@ class PairLoop final : public ForceEvaluator {
       Vec sx0 = 0.0, sy0 = 0.0, sx1 = 0.0, sy1 = 0.0;
       auto block = [&](int k, Vec& sx, Vec& sy) {
         const int* idx = nb + k;
-        const Vec vb2([&](auto i) { return pack[kRecord * static_cast<size_t>(static_cast<unsigned>(idx[i])) + kVol2]; });
+        const Vec vb2 = simd::gather_field<kRecord, kVol2>(pack, idx);
         const Vec c = Transport::background_coefficient(va2_over_ma, inv_ma, vb2);
         sx += c * stored(gx_, e0 + k, count - k);
         sy += c * stored(gy_, e0 + k, count - k);
@@ -324,7 +324,7 @@ class PairLoop final : public ForceEvaluator {
       const auto [ub, vb, ib, qb] = gather_fields<kRecord, kU>(pack, idx);
       Vec mb;  // with the transport velocity in the q slot (Field)
       if constexpr (Transport::kOn) mb = qb;
-      else mb = Vec([&](auto i) { return pack[kRecord * idx[i] + kM]; });
+      else mb = simd::gather_field<kRecord, kM>(pack, idx);
       Vec dx = 0.0, dy = 0.0;
       if constexpr (kOffsets) {
         [[maybe_unused]] const auto [xb, yb, m_unused, vol2] = gather_fields<kRecord, kX>(pack, idx);

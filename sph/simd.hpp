@@ -45,6 +45,21 @@ SPH_INLINE void store_valid(const Vec& v, double* p, int valid) {
   stdx::where(!past(valid), v).copy_to(p, stdx::element_aligned);
 }
 
+// Where field kField of record `index` starts in records of kStride
+// doubles. An index is never negative: as unsigned it widens to 64 bits for
+// free (a 32-bit load zero-extends), where int took a shift and a sign
+// extension.
+template <int kStride, int kField>
+SPH_INLINE size_t record_offset(int index) {
+  return kStride * static_cast<size_t>(static_cast<unsigned>(index)) + kField;
+}
+
+// Field kField of the records of idx[0..kLanes), one load a lane.
+template <int kStride, int kField>
+SPH_INLINE Vec gather_field(const double* records, const int* idx) {
+  return Vec([&](auto i) { return records[record_offset<kStride, kField>(idx[i])]; });
+}
+
 // Packed records: each particle's fields in one aligned record of kStride
 // doubles (a multiple of 4), so a block's neighbours cost one vector load
 // each per four fields and a 4x4 transpose, instead of one scalar load per
@@ -57,18 +72,15 @@ SPH_INLINE std::array<Vec, 4> gather_fields(const double* records, const int* id
   static_assert(kStride % 4 == 0 && kFirst % 4 == 0 && kFirst + 4 <= kStride);
 #if defined(__AVX__)  // Vec is one 256-bit register; records 32-byte aligned
   using V4 = double __attribute__((vector_size(32), may_alias));
-  // An index is never negative: as unsigned it widens to 64 bits for free
-  // (a 32-bit load zero-extends), where int took a shift and a sign extension.
-  auto offset = [&](int i) { return kStride * static_cast<size_t>(static_cast<unsigned>(idx[i])) + kFirst; };
-  auto row = [&](int i) { return *reinterpret_cast<const V4*>(records + offset(i)); };
+  auto row = [&](int i) { return *reinterpret_cast<const V4*>(records + record_offset<kStride, kFirst>(idx[i])); };
   const V4 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
   const V4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
   const V4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
   return {Vec(__builtin_shufflevector(t0, t2, 0, 1, 4, 5)), Vec(__builtin_shufflevector(t1, t3, 0, 1, 4, 5)),
           Vec(__builtin_shufflevector(t0, t2, 2, 3, 6, 7)), Vec(__builtin_shufflevector(t1, t3, 2, 3, 6, 7))};
 #else
-  auto field = [&](int j) { return Vec([&](auto i) { return records[kStride * idx[i] + kFirst + j]; }); };
-  return {field(0), field(1), field(2), field(3)};
+  return {gather_field<kStride, kFirst>(records, idx), gather_field<kStride, kFirst + 1>(records, idx),
+          gather_field<kStride, kFirst + 2>(records, idx), gather_field<kStride, kFirst + 3>(records, idx)};
 #endif
 }
 

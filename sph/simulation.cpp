@@ -103,8 +103,7 @@ void Simulation::reorder_by_cell() {
   ++reorders_;
 }
 
-bool Simulation::fills_residual(double dt) const {
-  const bool last = config_.time.t_end - t_ == dt;  // as advance() lands on t_end
+bool Simulation::fills_residual(bool last) const {
   return config_.sph.regularisation == RegularisationKind::Shifting || last ||
          (step_ + 1) % config_.output.diagnostics_every == 0;
 }
@@ -127,7 +126,8 @@ void Simulation::advance() {
   int calls = 0;
   Particles& P = setup_.particles;
   forces_->set_transport_step(transport_step(dt));
-  forces_->set_residual(fills_residual(dt));
+  const bool last = config_.time.t_end - t_ == dt;  // next_dt() lands it exactly on t_end
+  forces_->set_residual(fills_residual(last));
   const bool implicit = config_.time.viscous == ViscousKind::Implicit;
   if (implicit) forces_->lag_walls(P, *grid_);  // v_w of the step's start (sph/implicit_viscosity.hpp)
   integrator_->step(P, dt, [&](Particles& Q) {
@@ -139,7 +139,7 @@ void Simulation::advance() {
   if (rebuild && !ends_evaluated) grid_->build(P.x, P.y, P.fluid);
   last_dt_ = dt;
   ++step_;
-  t_ = (config_.time.t_end - t_ == dt) ? config_.time.t_end : t_ + dt;
+  t_ = last ? config_.time.t_end : t_ + dt;
 }
 
 void Simulation::viscous_step(Particles& P, double dt) {

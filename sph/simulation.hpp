@@ -106,8 +106,8 @@ class Simulation {
 
  private:
   void evaluate(Particles& particles);
-  // Whether the step of dt from the current state fills the residual (see advance()).
-  bool fills_residual(double dt) const;
+  // Whether the next step, the run's last or not, fills the residual (see advance()).
+  bool fills_residual(bool last) const;
   // The transport velocity's step (sph/transport_velocity.hpp, v~ - v =
   // (tau/2) a_b): dt, but at most the explicit viscous limit 0.125 h^2 / nu,
   // so the implicit viscous step, whose dt exceeds it, regularises the

@@ -13,7 +13,7 @@ sphlcm_test(test_sph_validation SOURCES test_channel_validation.cpp test_lattice
 # with -march=native) trip a false -Wmaybe-uninitialized on their `__Y = __Y`
 # idiom in these files.
 set_source_files_properties(test_pair_terms.cpp test_transport_velocity.cpp test_taylor_green.cpp
-  test_implicit_viscosity.cpp test_gradient_correction.cpp
+  test_implicit_viscosity.cpp test_gradient_correction.cpp test_residual_steps.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Its own binary: it replaces glibc's allocation functions to count them.
 sphlcm_test(test_sph_no_allocation SOURCES test_no_allocation.cpp LIBS sph)
