@@ -121,7 +121,7 @@ class PairLoop final : public ForceEvaluator {
   // the rows' own entries the floor (1e-6 h in r) is never reached.
   template <bool kSummation>
   void pair_geometry(Particles& P, const NeighborGrid& grid) {
-    const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
+    const size_t entries = grid.entry_span() + NeighborGrid::kOverrun;
     // q only for the explicit viscous term, W only for the correction.
     const bool keep_q = prm_.explicit_viscosity, keep_w = prm_.gradient_correction;
     for (PackedArray* v : {&gx_, &gy_, &q_, &w_}) {

@@ -226,7 +226,7 @@ class ImplicitViscosity {
     if constexpr (kFit)
       for (Eigen::ArrayXd* a : {&hu_, &hv_, &su_, &sv_, &tu_, &tv_, &zu_, &zv_, &gu_, &gv_, &base_u_, &base_v_})
         if (a->size() != n) a->setZero(n);
-    const size_t entries = grid.pair_count() + NeighborGrid::kOverrun;
+    const size_t entries = grid.entry_span() + NeighborGrid::kOverrun;
     if (coef_.capacity() < entries) coef_.reserve(entries + entries / 4);  // lists grow a little at rebuilds
     coef_.resize(std::max(coef_.size(), entries));
     partial_.resize(kSlots * static_cast<size_t>(block_count(P.fluid)));

@@ -16,7 +16,6 @@
 #endif
 
 namespace sph {
-
 void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>& start,
                    std::vector<int>& order) {
   const int n = static_cast<int>(keys.size());
@@ -266,13 +265,13 @@ void NeighborGrid::gather(int cell, Candidates& c) const {
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
-    scratch += t.list.capacity() * sizeof(int);
+    scratch += t.own.capacity() * sizeof(int);
     for (const Candidates& c : t.candidates)
       scratch += c.index.capacity() * sizeof(int) +
                  (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
   }
-  return scratch + list_.capacity() * sizeof(int) +
-         (list_start_.capacity() + list_split_.capacity()) * sizeof(size_t) +
+  return scratch + (list_.capacity() + building_.capacity()) * sizeof(int) +
+         (list_begin_.capacity() + list_split_.capacity() + list_end_.capacity() + place_.capacity()) * sizeof(size_t) +
          (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
           histogram_.capacity() + first_slot_.capacity() + run_start_.capacity()) * sizeof(int) +
          runs_.capacity() * sizeof(Run) +
@@ -406,19 +405,14 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   std::fill(order_.end() - kBlock, order_.end(), 0);
   key_of_.resize(n);
   slot_of_.resize(n);
-  list_start_.resize(static_cast<size_t>(n) + 1);
-  list_split_.resize(static_cast<size_t>(n));
-  list_start_[0] = 0;
+  for (auto* v : {&list_begin_, &list_split_, &list_end_}) v->resize(static_cast<size_t>(n));
 
   // Every phase splits the particles into the same contiguous blocks, one a
   // thread. The counting sort is stable whatever the thread count: each
   // thread counts its block's keys, and key k's slots go to the threads'
   // particles in thread order, so order_ is the serial sort's.
   // Buffers for the most threads the region can have, sized before it
-  // (one barrier fewer); each thread clears its own counts. Thread 0's row
-  // buffer becomes the list, the other blocks copied after its rows: sized
-  // for the whole list now, a grown list reallocates it in the region (with
-  // a barrier more).
+  // (one barrier fewer); each thread clears its own counts.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -427,26 +421,70 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
   histogram_.resize(static_cast<size_t>(team) * keys);
   first_slot_.resize(static_cast<size_t>(team) * keys);
-  {
-    IntList& joined = thread_lists_[0].list;
-    const size_t expect = previous * 9 / 8 + kOverrun + 1024;
-    if (joined.size() < expect) {
-      joined.reserve(expect);  // exactly: no doubling
-      joined.resize(expect);
-    }
+  // Each block's rows go straight to their place in the list: where the
+  // last build's rows of the same block would leave an eighth to spare
+  // (the blocks' shares of its list if the blocks changed), so no thread
+  // waits for another's count and no rows are copied. A block that
+  // outgrows its place (rare: the first build, a list grown by more than
+  // an eighth) is built again in its thread's own buffer, and then every
+  // block is copied to one contiguous list after the region.
+  const bool same_blocks = split_n_ == n && split_threads_ == team;
+  place_.assign(static_cast<size_t>(team) + 1, 0);
+  for (int t = 0; t < team; ++t) {
+    const long lo = static_cast<long>(n) * t / team, hi = static_cast<long>(n) * (t + 1) / team;
+    const size_t last = same_blocks ? thread_lists_[t].used : previous * (hi - lo) / std::max(n, 1);
+    place_[t + 1] = (place_[t] + last * 9 / 8 + 1024 + kOverrun + 15) / 16 * 16;  // blocks start on 64 bytes
   }
-  const size_t joined_size = thread_lists_[0].list.size();
+  if (building_.size() < place_[team]) {
+    building_.reserve(place_[team]);  // exactly: no doubling
+    building_.resize(place_[team]);
+  }
   // One thread: the phases in place, outside any parallel region (sph/parallel.hpp).
-  on_team([&](int t, int threads) { build_part(x.data(), y.data(), n, fluid, previous, joined_size, t, threads); });
-  // Thread 0's buffer is the list now (the old list its buffer for the next
-  // build), kOverrun zeros after its rows.
-  list_.swap(thread_lists_[0].list);
+  int threads = 1;
+  on_team([&](int t, int team_size) {
+    if (t == 0) threads = team_size;
+    build_part(x.data(), y.data(), n, fluid, previous, t, team_size);
+  });
+  split_n_ = n;
+  split_threads_ = threads;
+  entries_ = 0;
+  bool moved = false;
+  for (int t = 0; t < threads; ++t) {
+    entries_ += thread_lists_[t].used;
+    moved |= thread_lists_[t].in_own;
+  }
+  if (!moved) {
+    span_ = n > 0 ? list_end_[n - 1] : 0;
+    list_.swap(building_);  // the old list is the next build's buffer
+    return;
+  }
+  // A block outgrew its place: all blocks into list_ (the last build's,
+  // no longer read), one after the other, kOverrun zeros after the last.
+  if (list_.size() < entries_ + kOverrun) {
+    list_.reserve((entries_ + kOverrun) * 9 / 8);
+    list_.resize((entries_ + kOverrun) * 9 / 8);
+  }
+  size_t at = 0;
+  for (int t = 0; t < threads; ++t) {
+    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    ThreadScratch& scratch = thread_lists_[t];
+    if (lo == hi) continue;
+    const size_t from = list_begin_[lo];
+    const int* source = (scratch.in_own ? scratch.own.data() : building_.data()) + from;
+    std::copy(source, source + scratch.used, list_.data() + at);
+    for (int a = lo; a < hi; ++a)
+      for (auto* v : {&list_begin_, &list_split_, &list_end_}) (*v)[a] = (*v)[a] - from + at;
+    at += scratch.used;
+  }
+  std::fill(list_.data() + at, list_.data() + at + kOverrun, 0);
+  span_ = at;
 }
 
 // Thread t of `threads`' share of build(): the sort's phases over its block
-// of particles, then its block's rows, joined into thread 0's buffer.
-void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous,
-                              size_t joined_size, int t, int threads) {
+// of particles, then its block's rows, in their place in the list.
+void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
+                              int threads) {
   const int cells = cell_count(), keys = 2 * cells;
   const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
   const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
@@ -484,18 +522,33 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
   team_barrier(threads);
 
-  // Rows of the block into this thread's buffer: the fluid part over the
-  // block's fluid slots, then (fluid particles only) its boundary slots,
-  // both gathered into one contiguous candidate array per cell, reused
-  // while consecutive particles share a cell.
+  // The block's rows in its place (one thread: the whole list, growing it
+  // as need be), else, if they outgrow it, in the thread's own buffer.
   ThreadScratch& scratch = thread_lists_[t];
+  const bool placed = threads + 1 <= static_cast<int>(place_.size());  // place_ is for this many threads
+  scratch.in_own = false;
+  if (threads == 1) {
+    build_rows(scratch, building_, 0, building_.size(), true, lo, hi, fluid);
+  } else if (!placed || !build_rows(scratch, building_, place_[t], place_[t + 1], false, lo, hi, fluid)) {
+    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
+    if (scratch.own.size() < expect) scratch.own.resize(expect);
+    build_rows(scratch, scratch.own, 0, scratch.own.size(), true, lo, hi, fluid);
+    scratch.in_own = true;
+  }
+}
+
+// Rows of the block [lo, hi): the fluid part over the candidates' fluid
+// slots, then (fluid particles only) their boundary slots, both gathered
+// into one contiguous candidate array per cell, reused while consecutive
+// particles share a cell.
+bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable, int lo,
+                              int hi, int fluid) {
+  const int cells = cell_count();
   for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
   int victim = 0;  // the cache entry a new cell takes, round robin
   const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
   const double r2 = support2_;
-  const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
-  if (scratch.list.size() < expect) scratch.list.resize(expect);
-  size_t used = 0;
+  size_t used = at;
   // A pair's second row, built into a spare buffer, is copied into place
   // only once the next rows are built: at once, the copy's loads would
   // wait for the row's many overlapping stores to reach the cache. The
@@ -518,12 +571,16 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     }
     const Candidates& cand = scratch.candidates[hit];
     const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
-    if (used + 2 * room > scratch.list.size()) scratch.list.resize((used + 2 * room) * 9 / 8 + 1024);
+    if (used + 2 * room > limit) {
+      if (!growable) return false;
+      buf.resize((used + 2 * room) * 9 / 8 + 1024);
+      limit = buf.size();
+    }
     if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
     // Two rows at once when the next particle shares the cell and kind:
     // the second row into a spare buffer, later after the first.
     const bool pair = a + 1 < hi && key_of_[a + 1] == key;
-    int* out[2] = {scratch.list.data(), scratch.spare[spare].data()};
+    int* out[2] = {buf.data(), scratch.spare[spare].data()};
     size_t ends[2] = {used, 0}, splits[2];
     const bool is_fluid = a < fluid;
     if (pair) {
@@ -537,8 +594,9 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
       else
         rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
     }
-    list_split_[a] = splits[0];  // block-local for now
-    list_start_[a + 1] = used = ends[0];
+    list_begin_[a] = used;
+    list_split_[a] = splits[0];
+    list_end_[a] = used = ends[0];
     // The previous pair's second row, before these rows (exactly: the
     // row after it is in place).
     if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
@@ -550,34 +608,20 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
         pending_size = ends[1];
         spare ^= 1;
       }
+      list_begin_[a + 1] = used;
       list_split_[a + 1] = used + splits[1];
-      list_start_[a + 2] = used += ends[1];
+      list_end_[a + 1] = used += ends[1];
     }
     a += pair ? 2 : 1;
   }
-  if (pending) copy_exact(pending, scratch.list.data() + pending_at, static_cast<int>(pending_size));
-  scratch.used = used;
-  team_barrier(threads);
-  // The other blocks' rows after thread 0's, each block's thread copying
-  // its own (still in its cache) and moving its rows' offsets.
-  size_t entries = 0, base = 0;
-  for (int u = 0; u < threads; ++u) {
-    if (u == t) base = entries;
-    entries += thread_lists_[u].used;
+  if (used + kOverrun > limit) {  // an empty block: no row checked the room
+    if (!growable) return false;
+    buf.resize(used + kOverrun);
   }
-  IntList& joined = thread_lists_[0].list;
-  if (joined_size < entries + kOverrun) {  // the same test on every thread
-#pragma omp single
-    joined.resize((entries + kOverrun) * 9 / 8);
-  }
-  if (t > 0) {
-    std::copy(scratch.list.data(), scratch.list.data() + used, joined.data() + base);
-    for (int a = lo; a < hi; ++a) {
-      list_start_[a + 1] += base;
-      list_split_[a] += base;
-    }
-  }
-  if (t == 0) std::fill(joined.data() + entries, joined.data() + entries + kOverrun, 0);
+  if (pending) copy_exact(pending, buf.data() + pending_at, static_cast<int>(pending_size));
+  std::fill(buf.data() + used, buf.data() + used + kOverrun, 0);  // readable past the last row
+  scratch.used = used - at;
+  return true;
 }
 
 }  // namespace sph

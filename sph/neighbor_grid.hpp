@@ -129,7 +129,7 @@ class NeighborGrid {
   };
   Row row(int a) const {
     const int* base = list_.data();
-    return {base + list_start_[a], base + list_split_[a], base + list_start_[a + 1]};
+    return {base + list_begin_[a], base + list_split_[a], base + list_end_[a]};
   }
 
   // Calls f(b, dx, dy, r2) for every listed neighbour b of a (the row in
@@ -148,7 +148,14 @@ class NeighborGrid {
   }
 
   // Neighbour entries listed by the last build, all rows together.
-  size_t pair_count() const { return list_start_.empty() ? 0 : list_start_.back(); }
+  size_t pair_count() const { return entries_; }
+  // The slots the rows span: entry j of particle a's row is slot
+  // (row(a).begin - row(0).begin) + j, below entry_span(). With several
+  // threads each thread's rows start where the last build's rows of its
+  // block would leave an eighth to spare, so the span may hold unused slots
+  // between the blocks (no row lists them); arrays of one value per entry
+  // take entry_span() + kOverrun slots.
+  size_t entry_span() const { return span_; }
   // Bytes held by the grid and its lists.
   size_t bytes() const;
 
@@ -195,8 +202,9 @@ class NeighborGrid {
  private:
   static constexpr int kCached = 4;  // cells whose candidates a thread keeps
   struct ThreadScratch {
-    IntList list;     // this thread's rows; kept between builds
-    size_t used = 0;  // entries of `list` the last build wrote
+    IntList own;      // this thread's rows when they outgrow their place in the list
+    size_t used = 0;  // entries of this thread's block at the last build
+    bool in_own = false;  // whether the last build's rows went to `own`
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
   };
@@ -207,6 +215,8 @@ class NeighborGrid {
   Eigen::ArrayXd x_built_, y_built_;  // positions at the last build
   int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
+  size_t entries_ = 0;                // pair_count()
+  int split_n_ = -1, split_threads_ = 0;  // the particles and threads of the last build's blocks
   long calls_since_build_ = 0;        // update() calls since the last build
   int nx_ = 0, ny_ = 0;
   double cell_w_, cell_h_;
@@ -221,10 +231,14 @@ class NeighborGrid {
   std::vector<int> order_;     // particle indices sorted by key (stable)
   std::vector<int> slot_of_;   // inverse of order_
   Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
-  // Neighbour lists in compressed rows: particle a's are list_[list_start_[a] ..
-  // list_start_[a+1]), its boundary part from list_split_[a]. 64-byte
+  // Neighbour lists in compressed rows: particle a's are list_[list_begin_[a] ..
+  // list_end_[a]), its boundary part from list_split_[a]; a block's rows
+  // follow each other, kOverrun zeros after its last. 64-byte
   // aligned: a cache line, an AVX-512 vector.
-  std::vector<size_t> list_start_, list_split_;
+  std::vector<size_t> list_begin_, list_split_, list_end_;
+  size_t span_ = 0;              // entry_span()
+  std::vector<size_t> place_;    // where each thread's block of rows goes in building_, and its limit
+  IntList building_;             // the list a build writes (then swapped with list_)
   IntList list_;
   std::vector<ThreadScratch> thread_lists_;
 
@@ -259,8 +273,11 @@ class NeighborGrid {
   // Cell `cell`'s candidates from the sorted order into c.
   void gather(int cell, Candidates& c) const;
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
-  void build_part(const double* x, const double* y, int n, int fluid, size_t previous, size_t joined_size, int t,
-                  int threads);
+  void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);
+  // Rows of particles [lo, hi) into buf from slot `at` on, below `limit`
+  // (growing buf if `growable`); false if they do not fit.
+  bool build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable, int lo, int hi,
+                  int fluid);
 };
 
 }  // namespace sph

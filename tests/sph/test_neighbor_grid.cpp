@@ -167,6 +167,9 @@ size_t expect_reference_rows(const sph::Box& box, const sph::NeighborGrid& grid,
     const auto r = grid.row(a);
     EXPECT_EQ(std::vector<int>(r.begin, r.end), rows[a]) << "row " << a << ", " << where;
     EXPECT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a << ", " << where;
+    for (int k = 0; k < sph::NeighborGrid::kOverrun; ++k)  // loops in blocks read past any row's end
+      EXPECT_TRUE(r.end[k] >= 0 && r.end[k] < x.size()) << "row " << a << ", " << k << " past its end, " << where;
+    EXPECT_LE(static_cast<size_t>(r.end - grid.row(0).begin), grid.entry_span()) << "row " << a << ", " << where;
     total += rows[a].size();
   }
   return total;
