@@ -386,6 +386,13 @@ bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, i
   return moved;
 }
 
+// Where the place after one starting at `at` for a block whose rows had
+// `last` entries at the last build begins: an eighth and 1024 entries to
+// spare, kOverrun zeros, the next block on 64 bytes.
+size_t NeighborGrid::place_after(size_t at, size_t last) {
+  return (at + last * 9 / 8 + 1024 + kOverrun + 15) / 16 * 16;
+}
+
 void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid) {
   const int n = static_cast<int>(x.size());
   const size_t previous = pair_count();  // sizes the row buffers at once, not by doubling
@@ -433,7 +440,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   for (int t = 0; t < team; ++t) {
     const long lo = static_cast<long>(n) * t / team, hi = static_cast<long>(n) * (t + 1) / team;
     const size_t last = same_blocks ? thread_lists_[t].used : previous * (hi - lo) / std::max(n, 1);
-    place_[t + 1] = (place_[t] + last * 9 / 8 + 1024 + kOverrun + 15) / 16 * 16;  // blocks start on 64 bytes
+    place_[t + 1] = place_after(place_[t], last);
   }
   if (building_.size() < place_[team]) {
     building_.reserve(place_[team]);  // exactly: no doubling
@@ -459,10 +466,14 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     return;
   }
   // A block outgrew its place: all blocks into list_ (the last build's,
-  // no longer read), one after the other, kOverrun zeros after the last.
-  if (list_.size() < entries_ + kOverrun) {
-    list_.reserve((entries_ + kOverrun) * 9 / 8);
-    list_.resize((entries_ + kOverrun) * 9 / 8);
+  // no longer read), one after the other, kOverrun zeros after the last;
+  // sized for the places the next build takes too, as building_ will be.
+  size_t next_places = 0;
+  for (int t = 0; t < threads; ++t) next_places = place_after(next_places, thread_lists_[t].used);
+  const size_t size = std::max((entries_ + kOverrun) * 9 / 8, next_places);
+  if (list_.size() < size) {
+    list_.reserve(size);
+    list_.resize(size);
   }
   size_t at = 0;
   for (int t = 0; t < threads; ++t) {
@@ -476,6 +487,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     for (int a = lo; a < hi; ++a)
       for (auto* v : {&list_begin_, &list_split_, &list_end_}) (*v)[a] = (*v)[a] - from + at;
     at += scratch.used;
+    IntList().swap(scratch.own);  // the next build has room in place
   }
   std::fill(list_.data() + at, list_.data() + at + kOverrun, 0);
   span_ = at;

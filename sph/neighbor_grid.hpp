@@ -272,6 +272,7 @@ class NeighborGrid {
   bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
   // Cell `cell`'s candidates from the sorted order into c.
   void gather(int cell, Candidates& c) const;
+  static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);
   // Rows of particles [lo, hi) into buf from slot `at` on, below `limit`
