@@ -86,7 +86,6 @@ void NeighborGrid::size_cells() {
         }
       run_start_.push_back(static_cast<int>(runs_.size()));
     }
-  start_.assign(2 * static_cast<size_t>(nx_) * ny_ + 1, 0);
 }
 
 namespace {
@@ -216,14 +215,14 @@ template <bool Shifted, int K>
 
 }  // namespace
 
-void NeighborGrid::gather(int cell, Candidates& c) const {
+void NeighborGrid::gather(int cell, const int* start, Candidates& c) const {
   const int cells = cell_count();
   const Run* r0 = runs_.data() + run_start_[cell];
   const Run* r1 = runs_.data() + run_start_[cell + 1];
   int total = 0;
   bool shifted = false;
   for (const Run* r = r0; r != r1; ++r) {
-    total += start_[r->last + 1] - start_[r->first] + start_[cells + r->last + 1] - start_[cells + r->first];
+    total += start[r->last + 1] - start[r->first] + start[cells + r->last + 1] - start[cells + r->first];
     shifted |= r->shift_x != 0.0 || r->shift_y != 0.0;
   }
   const size_t size = static_cast<size_t>(total) + kBlock;
@@ -238,7 +237,7 @@ void NeighborGrid::gather(int cell, Candidates& c) const {
   int m = 0;
   for (const int part : {0, cells}) {
     for (const Run* r = r0; r != r1; ++r) {
-      const int s0 = start_[part + r->first], len = start_[part + r->last + 1] - s0;
+      const int s0 = start[part + r->first], len = start[part + r->last + 1] - s0;
       if (len == 0) continue;
       copy_overrun(x_sorted_.data() + s0, c.x.data() + m, len);
       copy_overrun(y_sorted_.data() + s0, c.y.data() + m, len);
@@ -265,14 +264,14 @@ void NeighborGrid::gather(int cell, Candidates& c) const {
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
-    scratch += t.own.capacity() * sizeof(int);
+    scratch += (t.own.capacity() + t.start.capacity()) * sizeof(int);
     for (const Candidates& c : t.candidates)
       scratch += c.index.capacity() * sizeof(int) +
                  (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
   }
   return scratch + (list_.capacity() + building_.capacity()) * sizeof(int) +
          (list_begin_.capacity() + list_split_.capacity() + list_end_.capacity() + place_.capacity()) * sizeof(size_t) +
-         (key_of_.capacity() + order_.capacity() + slot_of_.capacity() + start_.capacity() +
+         (key_of_.capacity() + order_.capacity() + slot_of_.capacity() +
           histogram_.capacity() + first_slot_.capacity() + run_start_.capacity()) * sizeof(int) +
          runs_.capacity() * sizeof(Run) +
          (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
@@ -426,6 +425,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   const int team = 1;
 #endif
   if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
+  for (int t = 0; t < team; ++t) thread_lists_[t].start.resize(static_cast<size_t>(keys) + 1);
   histogram_.resize(static_cast<size_t>(team) * keys);
   first_slot_.resize(static_cast<size_t>(team) * keys);
   // Each block's rows go straight to their place in the list: where the
@@ -508,10 +508,11 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   // Each thread its own first slots from all counts (the same sums on
   // every thread; no thread waits for one to do them), thread 0 the starts.
   int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
+  int* start = thread_lists_[t].start.data();
   {
     int slot = 0;
     for (int k = 0; k < keys; ++k) {
-      if (t == 0) start_[k] = slot;
+      start[k] = slot;
       const int* c = histogram_.data() + k;
       int mine = slot;
       for (int u = 0; u < threads; ++u) {
@@ -520,7 +521,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
       }
       next[k] = mine;
     }
-    if (t == 0) start_[keys] = slot;
+    start[keys] = slot;
   }
   for (int i = lo; i < hi; ++i) {
     const int s = next[key_of_[i]]++;
@@ -579,7 +580,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
     if (hit == kCached) {
       hit = victim;
       victim = (victim + 1) % kCached;
-      gather(cell, scratch.candidates[hit]);
+      gather(cell, scratch.start.data(), scratch.candidates[hit]);
     }
     const Candidates& cand = scratch.candidates[hit];
     const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes

@@ -207,6 +207,10 @@ class NeighborGrid {
     bool in_own = false;  // whether the last build's rows went to `own`
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
+    // The first slot of each key in order_ (2 cells + 1 entries): every
+    // thread computes them all, and reads its own copy, not lines another
+    // core has just written.
+    std::vector<int> start;
   };
 
   Box box_;
@@ -225,7 +229,6 @@ class NeighborGrid {
   // Sort keys: cell for fluid particles, cell_count() + cell for boundary
   // ones, so each cell's fluid and boundary particles form two slot ranges.
   std::vector<int> key_of_;    // key of each particle
-  std::vector<int> start_;     // first slot of each key in order_, size 2 cells + 1
   std::vector<int> histogram_; // per thread and key: count
   std::vector<int> first_slot_;  // per thread and key: the next slot its particles take
   std::vector<int> order_;     // particle indices sorted by key (stable)
@@ -270,8 +273,8 @@ class NeighborGrid {
   // Particles [lo, hi)'s sort keys into key_of_ (their positions into
   // x_built_, y_built_); whether one lay outside the box along a periodic side.
   bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
-  // Cell `cell`'s candidates from the sorted order into c.
-  void gather(int cell, Candidates& c) const;
+  // Cell `cell`'s candidates from the sorted order into c (start: the first slot of each key).
+  void gather(int cell, const int* start, Candidates& c) const;
   static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);
