@@ -21,13 +21,15 @@
 //                         that did not rebuild, fastest segment)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run
 //                   spends rebuilding, over its time without rebuilds
-//   reorder / step      = one sort of the fluid particles by cell plus the list
-//                         rebuild it needs / (time of one step x sph.reorder_every)
-//                         (config default when the run itself never reorders)
+//   reorder / step      = reorders during the timed steps / steps timed x one
+//                         sort of the fluid particles by cell plus the list
+//                         rebuild it needs / time of one step (sph.reorder_every,
+//                         or sooner when a rebuild finds them out of order)
 //   publish / step      = filling and encoding one state snapshot's chunks /
 //                         (time of one step x output.state_every)
-//   order = fluid particle order in memory: cell (sorted by cell at setup and
-//           every sph.reorder_every steps), build (the case's rows,
+//   order = fluid particle order in memory: cell (sorted by cell at setup,
+//           every sph.reorder_every steps and once a rebuild finds over 5 %
+//           of them out of cell order), build (the case's rows,
 //           sph.reorder_every=0), random (--shuffle: a random permutation,
 //           never sorted; what locality is worth)
 //
@@ -122,7 +124,8 @@ struct Row {
   double replay_entries = 0, run_entries = 0, replay_s = 0, replay_skin = 0;
   double skin = 0;  // the run's skin after the timed steps [supports]
   double build_s = 0, reorder_s = 0, publish_s = 0;
-  int state_every = 0, reorder_every = 0;
+  int state_every = 0;
+  long reorders = 0;  // during the timed steps
   char integrator[16] = {};
   char order[8] = {};
 };
@@ -156,7 +159,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   if (shuffle) shuffle_fluid(sim);
   const int N = sim.particles().size();
   sim.advance();  // warm-up: first lists, caches
-  const long builds0 = sim.neighbor_list_builds();
+  const long builds0 = sim.neighbor_list_builds(), reorders0 = sim.reorders();
   const sph::Particles& P = sim.particles();
   std::optional<sph::NeighborGrid> replay;
   if (replay_skin) {
@@ -200,6 +203,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     steps += k;
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
+  r.reorders = sim.reorders() - reorders0;
   if (replay) {
     r.replay_rebuilds = replay->builds() - 2;
     r.replay_entries /= steps;
@@ -239,7 +243,6 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     ++reorders;
   }
   r.reorder_s = seconds_since(tr) / reorders;
-  r.reorder_every = config.sph.reorder_every ? config.sph.reorder_every : sph::SphConfig{}.reorder_every;
 
   // Publishing: fill and encode every chunk of one snapshot, as the solver does.
   sphlcm::state_chunk_t chunk;
@@ -366,7 +369,7 @@ int main(int argc, char** argv) {
                     r.list_entries * r.evaluations / r.step_s, 1e9 / updates,
                     (r.peak_bytes - r.baseline_bytes) / r.particles, r.rebuilds, per_step, r.skin,
                     r.build_s / r.quiet_step_s, 100 * per_step * r.build_s / r.quiet_step_s,
-                    100 * r.reorder_s / (r.step_s * r.reorder_every),
+                    100 * static_cast<double>(r.reorders) / r.steps * r.reorder_s / r.step_s,
                     100 * r.publish_s / (r.step_s * r.state_every));
         std::fflush(stdout);
         if (replay_skin) {

@@ -5,7 +5,8 @@
 // gathers hit cache lines the previous particle already loaded. The order a
 // case is built in (rows of particles) is nearly as good until the flow
 // mixes the particles; reordering every sph.reorder_every steps (1000 by
-// default) keeps it so.
+// default), and sooner once a list rebuild finds over 5 % of the fluid
+// particles out of cell order (sph::Simulation), keeps it so.
 #pragma once
 
 #include "sph/neighbor_grid.hpp"

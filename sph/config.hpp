@@ -147,7 +147,9 @@ struct SphConfig {
   double viscosity_eta = 0.01;        // eta in the viscous term's |r|^2 + eta h^2 [-]
   EosKind eos = EosKind::Absolute;    // absolute: p = c^2 rho; relative: c^2 (rho - rho0) + p_b
   double background_pressure = 0.0;   // p_b of the relative EOS [Pa]
-  int reorder_every = 1000;           // sort fluid particles by cell every N steps; 0 = never [-]
+  // Sort fluid particles by cell every N steps, and sooner once a list
+  // rebuild finds over 5 % of them out of cell order; 0 = never [-]
+  int reorder_every = 1000;
   // none, shifting: particles move down the concentration gradient (sph/shifting.hpp), or
   // transport_velocity: particles move with v + (dt/2) a_b (sph/transport_velocity.hpp)
   RegularisationKind regularisation = RegularisationKind::None;

@@ -456,10 +456,13 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   split_threads_ = threads;
   entries_ = 0;
   bool moved = false;
+  long descents = 0;
   for (int t = 0; t < threads; ++t) {
     entries_ += thread_lists_[t].used;
     moved |= thread_lists_[t].in_own;
+    descents += thread_lists_[t].descents;
   }
+  out_of_order_ = fluid > 1 ? static_cast<double>(descents) / (fluid - 1) : 0.0;
   if (!moved) {
     span_ = n > 0 ? list_end_[n - 1] : 0;
     list_.swap(building_);  // the old list is the next build's buffer
@@ -505,6 +508,13 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   const bool moved = sort_keys(x, y, lo, hi, fluid);
   for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
   team_barrier(threads);
+  // Fluid particles sorted before the one they follow (out_of_order()), the
+  // first of the block against the last of the one before.
+  {
+    int descents = 0;
+    for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key_of_[i] < key_of_[i - 1];
+    thread_lists_[t].descents = descents;
+  }
   // Each thread its own first slots from all counts (the same sums on
   // every thread; no thread waits for one to do them), thread 0 the starts.
   int* next = first_slot_.data() + static_cast<size_t>(t) * keys;

@@ -109,6 +109,11 @@ class NeighborGrid {
   // adaptive, when a much thinner skin would pay).
   void update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int fluid = -1);
   long builds() const { return builds_; }
+  // The share of fluid particles (after the first) that the last build
+  // sorted into an earlier cell than the particle before them: 0 right
+  // after sph::CellReorder, growing as the flow mixes them. A function of
+  // the positions and the order only, so the same on any thread count.
+  double out_of_order() const { return out_of_order_; }
   // Sets the skin of the next build [m] (at most the largest the box allows):
   // a resumed run takes the skin its checkpoint saved.
   void set_skin(double skin);
@@ -205,6 +210,7 @@ class NeighborGrid {
     IntList own;      // this thread's rows when they outgrow their place in the list
     size_t used = 0;  // entries of this thread's block at the last build
     bool in_own = false;  // whether the last build's rows went to `own`
+    int descents = 0;     // its block's share of out_of_order()
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
     // The first slot of each key in order_ (2 cells + 1 entries): every
@@ -220,6 +226,7 @@ class NeighborGrid {
   int fluid_built_ = -1;              // the fluid count given to the last build
   long builds_ = 0;
   size_t entries_ = 0;                // pair_count()
+  double out_of_order_ = 0.0;
   int split_n_ = -1, split_threads_ = 0;  // the particles and threads of the last build's blocks
   long calls_since_build_ = 0;        // update() calls since the last build
   int nx_ = 0, ny_ = 0;

@@ -111,8 +111,12 @@ bool Simulation::fills_residual(bool last) const {
 void Simulation::advance() {
   // Between steps, so no integrator holds per-particle state: a function of
   // the step count and the positions, which a resumed run repeats.
+  // Every sph.reorder_every steps, and sooner once the last rebuild found
+  // more than kReorderOutOfOrder of the fluid particles out of cell order:
+  // a fast flow mixes them within a few hundred steps, and then the rebuild
+  // builds most rows one at a time instead of two (docs/performance.md).
   const int r = config_.sph.reorder_every;
-  if (r > 0 && step_ > 0 && step_ % r == 0) reorder_by_cell();
+  if (r > 0 && step_ > 0 && (step_ % r == 0 || grid_->out_of_order() > kReorderOutOfOrder)) reorder_by_cell();
   const double dt = next_dt();
   // A checkpoint step ends with neighbour lists built at its final
   // positions, the lists a run resumed from its checkpoint starts with: sums

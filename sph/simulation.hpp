@@ -95,6 +95,11 @@ class Simulation {
   // their current skin [m] (benchmarks time rebuilds of the run's own lists).
   NeighborGrid::Skin neighbor_skin_policy() const;
   double neighbor_skin() const { return grid_->skin(); }
+  // The share of fluid particles out of cell order at the last list rebuild
+  // (NeighborGrid::out_of_order()), and the share past which the next step
+  // reorders them before sph.reorder_every.
+  double out_of_order() const { return grid_->out_of_order(); }
+  static constexpr double kReorderOutOfOrder = 0.05;
   long reorders() const { return reorders_; }
   // The implicit viscous steps so far (time.viscous: implicit; zero otherwise).
   const ViscousStats& viscous_stats() const { return viscous_; }

@@ -88,4 +88,33 @@ TEST(CellReorder, PoiseuilleProfileDoesNotDependOnTheOrder) {
   }
 }
 
+// A run whose particles are out of cell order (here: shuffled, as a
+// checkpoint could load them) reorders at its next step, long before
+// sph.reorder_every, and not again while they stay in order.
+TEST(CellReorder, ARunReordersOnceItsParticlesAreOutOfCellOrder) {
+  const auto config = sph::Config::load(std::string(SPHLCM_SOURCE_DIR) + "/config/poiseuille.yaml",
+                                        {"geometry.particles_across=16", "sph.reorder_every=100000"});
+  sph::Simulation sim(config);
+  sim.advance();
+  EXPECT_LT(sim.out_of_order(), sph::Simulation::kReorderOutOfOrder);
+  const long before = sim.reorders();
+  sph::RestartState s = sim.restart_state();
+  const int fluid = sim.particles().fluid;
+  std::vector<int> perm(fluid);
+  for (int i = 0; i < fluid; ++i) perm[i] = i;
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(5));
+  for (Eigen::ArrayXd* a : {&s.x, &s.y, &s.u, &s.v, &s.rho, &s.m, &s.visc_ax, &s.visc_ay}) {
+    if (a->size() == 0) continue;
+    const Eigen::ArrayXd from = *a;
+    for (int i = 0; i < fluid; ++i) (*a)[i] = from[perm[i]];
+  }
+  sim.restore(s);
+  EXPECT_GT(sim.out_of_order(), 0.3);  // about half, for a random order
+  sim.advance();
+  EXPECT_EQ(sim.reorders(), before + 1);
+  for (int i = 0; i < 20; ++i) sim.advance();
+  EXPECT_EQ(sim.reorders(), before + 1);
+  EXPECT_LT(sim.out_of_order(), sph::Simulation::kReorderOutOfOrder);
+}
+
 }  // namespace

@@ -208,6 +208,38 @@ void check_rows(bool periodic_x, bool periodic_y) {
   omp_set_num_threads(1);
 }
 
+// out_of_order(): the share of fluid particles after the first whose cell
+// comes before the previous particle's, the same on any thread count, and
+// zero once they are sorted by cell.
+TEST(NeighborGrid, OutOfOrderCountsFluidParticlesSortedBeforeTheOneBefore) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 2.0; box.y0 = 0; box.y1 = 1.5;
+  box.periodic_x = true;
+  const int n = 900, fluid = 800;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
+  Eigen::ArrayXd x(n), y(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    sph::NeighborGrid grid(box, 0.2);
+    grid.build(x, y, fluid);
+    int descents = 0;
+    for (int i = 1; i < fluid; ++i) descents += grid.cell_index(x[i], y[i]) < grid.cell_index(x[i - 1], y[i - 1]);
+    EXPECT_GT(descents, fluid / 3);
+    EXPECT_DOUBLE_EQ(grid.out_of_order(), static_cast<double>(descents) / (fluid - 1)) << threads << " threads";
+    std::vector<int> order(fluid);
+    for (int i = 0; i < fluid; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return grid.cell_index(x[a], y[a]) < grid.cell_index(x[b], y[b]); });
+    Eigen::ArrayXd xs = x, ys = y;
+    for (int i = 0; i < fluid; ++i) { xs[i] = x[order[i]]; ys[i] = y[order[i]]; }
+    grid.build(xs, ys, fluid);
+    EXPECT_EQ(grid.out_of_order(), 0.0) << threads << " threads";
+  }
+  omp_set_num_threads(1);
+}
+
 // One grid rebuilt on positions with ever more pairs (the particles drawn
 // into a smaller part of the box each time): rows stay the reference's on
 // any thread count when the list outgrows the buffers sized from the last
