@@ -15,7 +15,10 @@
 // minimum image per candidate); a cell's runs are copied once into one
 // contiguous candidate array that consecutive particles of the cell share,
 // two rows at a time, and the distance test and the packing of accepted
-// indices run sixteen candidates at a time where AVX-512 is available.
+// indices run sixteen candidates at a time where AVX-512 is available. On
+// several threads each thread writes its block's rows straight into their
+// place in the list, sized from the last build, so no thread waits for
+// another's count and no rows are copied (see entry_span()).
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
