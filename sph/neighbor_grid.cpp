@@ -16,6 +16,7 @@
 #endif
 
 namespace sph {
+
 void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>& start,
                    std::vector<int>& order) {
   const int n = static_cast<int>(keys.size());
@@ -515,8 +516,9 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key_of_[i] < key_of_[i - 1];
     thread_lists_[t].descents = descents;
   }
-  // Each thread its own first slots from all counts (the same sums on
-  // every thread; no thread waits for one to do them), thread 0 the starts.
+  // Each thread its own first slots from all counts, and its own copy of
+  // the keys' starts (the same sums on every thread; no thread waits for
+  // one to do them, nor reads the lines another core has just written).
   int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
   int* start = thread_lists_[t].start.data();
   {
