@@ -5,7 +5,9 @@
 // roots and divisions. Independent chains keep every pipeline busy, so each
 // figure is the limit that operation alone would set. Also what OpenMP's
 // fork and join cost: an empty parallel loop, and a barrier, on one thread
-// and on the whole team (a pass over the particles pays one region).
+// and on the whole team (a pass over the particles pays one region); and the
+// fused multiply-adds of the whole team together, each thread on its own
+// registers: what the cores give when nothing is shared between them.
 //
 //   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
 #include "sph/simd.hpp"
@@ -123,6 +125,15 @@ int main(int argc, char** argv) {
                 1e6 * region, region * hz);
     std::printf("| OpenMP barrier, %d thread(s) | %.3g us | %.0f cycles |\n", threads, 1e6 * barrier, barrier * hz);
     if (team == 1) break;
+  }
+  if (team > 1) {
+    omp_set_num_threads(team);
+    const double together = rate(budget, 2.0 * lanes * kChains * team, [](long r) {
+#pragma omp parallel
+      vector_chains(r, [](Vec x, Vec a, Vec b) { return x * a + b; });
+    });
+    std::printf("| fused multiply-add, %d threads together | %.3g flop/s | %.2f x one thread |\n", team, together,
+                together / fma);
   }
   return 0;
 }
