@@ -216,7 +216,8 @@ template <bool Shifted, int K>
 
 }  // namespace
 
-void NeighborGrid::gather(int cell, const int* start, Candidates& c) const {
+void NeighborGrid::gather(int cell, const Sorted& sorted, Candidates& c) const {
+  const int* start = sorted.start.data();
   const int cells = cell_count();
   const Run* r0 = runs_.data() + run_start_[cell];
   const Run* r1 = runs_.data() + run_start_[cell + 1];
@@ -240,9 +241,9 @@ void NeighborGrid::gather(int cell, const int* start, Candidates& c) const {
     for (const Run* r = r0; r != r1; ++r) {
       const int s0 = start[part + r->first], len = start[part + r->last + 1] - s0;
       if (len == 0) continue;
-      copy_overrun(x_sorted_.data() + s0, c.x.data() + m, len);
-      copy_overrun(y_sorted_.data() + s0, c.y.data() + m, len);
-      copy_overrun(order_.data() + s0, c.index.data() + m, len);
+      copy_overrun(sorted.x.data() + s0, c.x.data() + m, len);
+      copy_overrun(sorted.y.data() + s0, c.y.data() + m, len);
+      copy_overrun(sorted.index.data() + s0, c.index.data() + m, len);
       if (shifted) {
         std::fill(c.shift_x.data() + m, c.shift_x.data() + m + len, r->shift_x);
         std::fill(c.shift_y.data() + m, c.shift_y.data() + m + len, r->shift_y);
@@ -265,17 +266,18 @@ void NeighborGrid::gather(int cell, const int* start, Candidates& c) const {
 size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
-    scratch += (t.own.capacity() + t.start.capacity()) * sizeof(int);
+    const Sorted& s = t.sorted;
+    scratch += (t.own.capacity() + s.index.capacity() + s.start.capacity() + s.next.capacity()) * sizeof(int) +
+               (s.x.capacity() + s.y.capacity()) * sizeof(double) + s.read.capacity() +
+               s.held.capacity() + s.across.capacity();
     for (const Candidates& c : t.candidates)
       scratch += c.index.capacity() * sizeof(int) +
                  (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
   }
   return scratch + (list_.capacity() + building_.capacity()) * sizeof(int) +
          (list_begin_.capacity() + list_split_.capacity() + list_end_.capacity() + place_.capacity()) * sizeof(size_t) +
-         (key_of_.capacity() + order_.capacity() + slot_of_.capacity() +
-          histogram_.capacity() + first_slot_.capacity() + run_start_.capacity()) * sizeof(int) +
-         runs_.capacity() * sizeof(Run) +
-         (x_built_.size() + y_built_.size() + x_sorted_.size() + y_sorted_.size()) * sizeof(double);
+         (key_of_.capacity() + slot_of_.capacity() + histogram_.capacity() + run_start_.capacity()) * sizeof(int) +
+         runs_.capacity() * sizeof(Run) + (x_built_.size() + y_built_.size()) * sizeof(double);
 }
 
 void NeighborGrid::set_skin(double skin) {
@@ -403,32 +405,32 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   const int cells = cell_count(), keys = 2 * cells;
   x_built_.resize(n);
   y_built_.resize(n);
-  // kBlock readable slots past the last (zeros; the list loops mask them).
-  x_sorted_.resize(n + kBlock);
-  y_sorted_.resize(n + kBlock);
-  x_sorted_.tail(kBlock) = 0.0;
-  y_sorted_.tail(kBlock) = 0.0;
-  order_.resize(static_cast<size_t>(n) + kBlock);
-  std::fill(order_.end() - kBlock, order_.end(), 0);
   key_of_.resize(n);
   slot_of_.resize(n);
   for (auto* v : {&list_begin_, &list_split_, &list_end_}) v->resize(static_cast<size_t>(n));
 
   // Every phase splits the particles into the same contiguous blocks, one a
-  // thread. The counting sort is stable whatever the thread count: each
-  // thread counts its block's keys, and key k's slots go to the threads'
-  // particles in thread order, so order_ is the serial sort's.
-  // Buffers for the most threads the region can have, sized before it
-  // (one barrier fewer); each thread clears its own counts.
+  // thread. Each thread counts its block's keys; after one barrier, each
+  // sorts the particles its rows read from all counts and keys (a stable
+  // counting sort, so their order is the serial sort's whatever the thread
+  // count), and builds its rows. Buffers for the most threads the region
+  // can have, sized before it (one barrier fewer); each thread clears its
+  // own counts.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
   const int team = 1;
 #endif
   if (static_cast<int>(thread_lists_.size()) < team) thread_lists_.resize(team);
-  for (int t = 0; t < team; ++t) thread_lists_[t].start.resize(static_cast<size_t>(keys) + 1);
+  for (int t = 0; t < team; ++t) {
+    Sorted& sorted = thread_lists_[t].sorted;
+    sorted.start.resize(static_cast<size_t>(keys) + 1);
+    sorted.next.resize(keys);
+    sorted.read.resize(keys);
+    sorted.held.resize(cells);
+    sorted.across.resize(cells);
+  }
   histogram_.resize(static_cast<size_t>(team) * keys);
-  first_slot_.resize(static_cast<size_t>(team) * keys);
   // Each block's rows go straight to their place in the list: where the
   // last build's rows of the same block would leave an eighth to spare
   // (the blocks' shares of its list if the blocks changed), so no thread
@@ -497,8 +499,112 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   span_ = at;
 }
 
-// Thread t of `threads`' share of build(): the sort's phases over its block
-// of particles, then its block's rows, in their place in the list.
+void NeighborGrid::blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const {
+  const int nx = nx_, ny = ny_;
+  // held[] of cell (cx, cy) of a row, 0 past a side that is not periodic.
+  const auto at = [&](const unsigned char* row, int cx) -> unsigned char {
+    if (cx < 0 || cx >= nx) {
+      if (!box_.periodic_x) return 0;
+      cx = cx < 0 ? cx + nx : cx - nx;
+    }
+    return row[cx];
+  };
+  // Along x, then along y: a 3x3 block is a row of three of three cells each.
+  for (int cy = 0; cy < ny; ++cy) {
+    const unsigned char* h = held + static_cast<size_t>(cy) * nx;
+    unsigned char* a = across + static_cast<size_t>(cy) * nx;
+    for (int cx = 1; cx < nx - 1; ++cx) a[cx] = h[cx - 1] | h[cx] | h[cx + 1];
+    a[0] = at(h, -1) | h[0] | at(h, 1);
+    a[nx - 1] = at(h, nx - 2) | h[nx - 1] | at(h, nx);
+  }
+  const auto row = [&](int cy) -> const unsigned char* {
+    if (cy < 0 || cy >= ny) {
+      if (!box_.periodic_y) return nullptr;
+      cy = cy < 0 ? cy + ny : cy - ny;
+    }
+    return across + static_cast<size_t>(cy) * nx;
+  };
+  for (int cy = 0; cy < ny; ++cy) {
+    const unsigned char *mid = row(cy), *below = row(cy - 1), *above = row(cy + 1);
+    unsigned char* r = read + static_cast<size_t>(cy) * nx;
+    for (int cx = 0; cx < nx; ++cx) r[cx] = mid[cx];
+    if (below)
+      for (int cx = 0; cx < nx; ++cx) r[cx] |= below[cx];
+    if (above)
+      for (int cx = 0; cx < nx; ++cx) r[cx] |= above[cx];
+  }
+}
+
+// The counting sort of the whole, restricted to the keys block [lo, hi)'s
+// rows read: every thread's counts give the slots, and a pass over all
+// particles in index order places those of the keys read, so each key's
+// particles keep their order (the serial sort's, whatever the thread count).
+void NeighborGrid::sort_read_cells(Sorted& sorted, int n, int lo, int hi, const double* x, const double* y,
+                                   int threads) {
+  const int cells = cell_count(), keys = 2 * cells;
+  unsigned char* read = sorted.read.data();
+  // The keys the rows read: both kinds' keys of every cell in the 3x3
+  // block of a cell holding one of the thread's particles (one thread: all).
+  if (threads == 1) {
+    std::fill(read, read + keys, 1);
+  } else {
+    unsigned char* held = sorted.held.data();
+    std::fill(held, held + cells, 0);
+    for (int i = lo; i < hi; ++i) {
+      const int key = key_of_[i];
+      held[key < cells ? key : key - cells] = 1;
+    }
+    blocks_holding(held, sorted.across.data(), read);
+    std::copy(read, read + cells, read + cells);
+  }
+  // Their slots, from all threads' counts.
+  int* start = sorted.start.data();
+  int* next = sorted.next.data();
+  int m = 0;
+  for (int k = 0; k < keys; ++k) {
+    const int* c = histogram_.data() + k;
+    int count = 0;
+    for (int u = 0; u < threads; ++u) count += c[static_cast<size_t>(u) * keys];
+    start[k] = next[k] = m;
+    m += read[k] ? count : 0;
+  }
+  start[keys] = m;
+  // kBlock readable slots past the last (zeros; the list loops mask them).
+  const size_t size = static_cast<size_t>(m) + kBlock;
+  if (sorted.index.size() < size) {  // grows only: no allocation once sizes settle
+    const size_t grown = threads == 1 ? size : size * 9 / 8 + 64;
+    sorted.x.resize(grown);
+    sorted.y.resize(grown);
+    sorted.index.resize(grown);
+  }
+  std::fill(sorted.x.data() + m, sorted.x.data() + m + kBlock, 0.0);
+  std::fill(sorted.y.data() + m, sorted.y.data() + m + kBlock, 0.0);
+  std::fill(sorted.index.data() + m, sorted.index.data() + m + kBlock, 0);
+  // The other threads' particles only where the rows read their keys.
+  double *xs = sorted.x.data(), *ys = sorted.y.data();
+  int* index = sorted.index.data();
+  const auto place = [&](int i) {
+    const int s = next[key_of_[i]]++;
+    index[s] = i;
+    xs[s] = x[i];
+    ys[s] = y[i];
+    return s;
+  };
+  for (int i = 0; i < lo; ++i)
+    if (read[key_of_[i]]) place(i);
+  for (int i = lo; i < hi; ++i) slot_of_[i] = place(i);
+  for (int i = hi; i < n; ++i)
+    if (read[key_of_[i]]) place(i);
+  // The sorted positions in their cells' images (the runs' shifts assume them).
+  bool outside = false;
+  for (int u = 0; u < threads; ++u) outside |= thread_lists_[u].outside;
+  if (outside)
+    for (int s = 0; s < m; ++s) cell_of(xs[s], ys[s]);
+}
+
+// Thread t of `threads`' share of build(): its block's keys and counts,
+// then its own sort of the particles its rows read, then its block's rows,
+// in their place in the list.
 void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
                               int threads) {
   const int cells = cell_count(), keys = 2 * cells;
@@ -506,7 +612,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
   int* count = histogram_.data() + static_cast<size_t>(t) * keys;
   std::fill(count, count + keys, 0);
-  const bool moved = sort_keys(x, y, lo, hi, fluid);
+  thread_lists_[t].outside = sort_keys(x, y, lo, hi, fluid);
   for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
   team_barrier(threads);
   // Fluid particles sorted before the one they follow (out_of_order()), the
@@ -516,36 +622,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key_of_[i] < key_of_[i - 1];
     thread_lists_[t].descents = descents;
   }
-  // Each thread its own first slots from all counts, and its own copy of
-  // the keys' starts (the same sums on every thread; no thread waits for
-  // one to do them, nor reads the lines another core has just written).
-  int* next = first_slot_.data() + static_cast<size_t>(t) * keys;
-  int* start = thread_lists_[t].start.data();
-  {
-    int slot = 0;
-    for (int k = 0; k < keys; ++k) {
-      start[k] = slot;
-      const int* c = histogram_.data() + k;
-      int mine = slot;
-      for (int u = 0; u < threads; ++u) {
-        if (u == t) mine = slot;
-        slot += c[static_cast<size_t>(u) * keys];
-      }
-      next[k] = mine;
-    }
-    start[keys] = slot;
-  }
-  for (int i = lo; i < hi; ++i) {
-    const int s = next[key_of_[i]]++;
-    order_[s] = i;
-    slot_of_[i] = s;
-    x_sorted_[s] = x[i];
-    y_sorted_[s] = y[i];
-  }
-  // The sorted positions in their cells' images (the runs' shifts assume them).
-  if (moved)
-    for (int i = lo; i < hi; ++i) cell_of(x_sorted_[slot_of_[i]], y_sorted_[slot_of_[i]]);
-  team_barrier(threads);
+  sort_read_cells(thread_lists_[t].sorted, n, lo, hi, x, y, threads);
 
   // The block's rows in its place (one thread: the whole list, growing it
   // as need be), else, if they outgrow it, in the thread's own buffer.
@@ -571,7 +648,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   const int cells = cell_count();
   for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
   int victim = 0;  // the cache entry a new cell takes, round robin
-  const double *xs = x_sorted_.data(), *ys = y_sorted_.data();
+  const double *xs = scratch.sorted.x.data(), *ys = scratch.sorted.y.data();
   const double r2 = support2_;
   size_t used = at;
   // A pair's second row, built into a spare buffer, is copied into place
@@ -592,7 +669,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
     if (hit == kCached) {
       hit = victim;
       victim = (victim + 1) % kCached;
-      gather(cell, scratch.start.data(), scratch.candidates[hit]);
+      gather(cell, scratch.sorted, scratch.candidates[hit]);
     }
     const Candidates& cand = scratch.candidates[hit];
     const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes

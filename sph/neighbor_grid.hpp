@@ -16,9 +16,12 @@
 // contiguous candidate array that consecutive particles of the cell share,
 // two rows at a time, and the distance test and the packing of accepted
 // indices run sixteen candidates at a time where AVX-512 is available. On
-// several threads each thread writes its block's rows straight into their
-// place in the list, sized from the last build, so no thread waits for
-// another's count and no rows are copied (see entry_span()).
+// several threads each thread sorts the particles its block's rows read
+// into its own arrays (its particles' cells and their neighbours), so it
+// reads no line another core has just written, and writes its rows
+// straight into their place in the list, sized from the last build, so no
+// thread waits for another's count and no rows are copied (see
+// entry_span()); one barrier, after the counts.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -209,17 +212,28 @@ class NeighborGrid {
 
  private:
   static constexpr int kCached = 4;  // cells whose candidates a thread keeps
+  // The particles a thread's rows read, those of the cells in the blocks of
+  // its own particles' cells, sorted by key as the whole sort would
+  // (stable): key k's at [start[k], start[k + 1]), empty for a key it does
+  // not read. Each thread sorts its own from the keys and positions, so
+  // its rows read no line another core has just written (on this VM a
+  // block's rows cost a third more when they did: docs/performance.md).
+  struct Sorted {
+    DoubleList x, y;  // positions, in their cells' images (the runs' shifts assume them)
+    IntList index;    // particle indices
+    std::vector<int> start, next;  // each key's first slot; the next free one while sorting
+    std::vector<unsigned char> read;  // per key: whether the rows read it
+    std::vector<unsigned char> held, across;  // per cell: blocks_holding()'s input and scratch
+  };
   struct ThreadScratch {
     IntList own;      // this thread's rows when they outgrow their place in the list
     size_t used = 0;  // entries of this thread's block at the last build
     bool in_own = false;  // whether the last build's rows went to `own`
     int descents = 0;     // its block's share of out_of_order()
+    bool outside = false;  // whether one of its particles lay outside the box along a periodic side
+    Sorted sorted;
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
-    // The first slot of each key in order_ (2 cells + 1 entries): every
-    // thread computes them all, and reads its own copy, not lines another
-    // core has just written.
-    std::vector<int> start;
   };
 
   Box box_;
@@ -240,10 +254,7 @@ class NeighborGrid {
   // ones, so each cell's fluid and boundary particles form two slot ranges.
   std::vector<int> key_of_;    // key of each particle
   std::vector<int> histogram_; // per thread and key: count
-  std::vector<int> first_slot_;  // per thread and key: the next slot its particles take
-  std::vector<int> order_;     // particle indices sorted by key (stable)
-  std::vector<int> slot_of_;   // inverse of order_
-  Eigen::ArrayXd x_sorted_, y_sorted_;  // their positions in that order, read contiguously
+  std::vector<int> slot_of_;   // each particle's slot in its own thread's Sorted
   // Neighbour lists in compressed rows: particle a's are list_[list_begin_[a] ..
   // list_end_[a]), its boundary part from list_split_[a]; a block's rows
   // follow each other, kOverrun zeros after its last. 64-byte
@@ -283,8 +294,14 @@ class NeighborGrid {
   // Particles [lo, hi)'s sort keys into key_of_ (their positions into
   // x_built_, y_built_); whether one lay outside the box along a periodic side.
   bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
-  // Cell `cell`'s candidates from the sorted order into c (start: the first slot of each key).
-  void gather(int cell, const int* start, Candidates& c) const;
+  // Cell `cell`'s candidates from a thread's sorted particles into c.
+  void gather(int cell, const Sorted& sorted, Candidates& c) const;
+  // read[c] for every cell c: whether a cell of c's 3x3 block (the cells
+  // its runs cover) has held[] set; `across` is scratch of a cell each.
+  void blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const;
+  // The Sorted of the thread of block [lo, hi) of `threads` (all keys
+  // counted, in key_of_ and histogram_).
+  void sort_read_cells(Sorted& sorted, int n, int lo, int hi, const double* x, const double* y, int threads);
   static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -176,8 +177,10 @@ size_t expect_reference_rows(const sph::Box& box, const sph::NeighborGrid& grid,
 }
 
 // Rows hold exactly the reference's entries in the reference's order (the
-// order the pair sums run in), on any thread count.
-void check_rows(bool periodic_x, bool periodic_y) {
+// order the pair sums run in), on any thread count. `by_cell`: fluid, then
+// boundary particles in cell order, as the solver keeps them, so each
+// thread's rows read only some cells.
+void check_rows(bool periodic_x, bool periodic_y, bool by_cell = false) {
   sph::Box box;
   box.x0 = -1; box.x1 = 2.3; box.y0 = 0.5; box.y1 = 2.0;
   box.periodic_x = periodic_x;
@@ -191,6 +194,15 @@ void check_rows(bool periodic_x, bool periodic_y) {
   x[fluid + 1] = x[3]; y[fluid + 1] = y[3];
   x[6] = box.x0; y[6] = box.y0;  // on the box's lower edges
   x[7] = box.x1; y[8] = box.y1;  // on its upper edges: the next image along periodic sides
+  if (by_cell) {
+    const sph::NeighborGrid cells(box, 0.23);
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    const auto key = [&](int i) { return std::pair(i >= fluid, cells.cell_index(x[i], y[i])); };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+    const Eigen::ArrayXd x0 = x, y0 = y;
+    for (int i = 0; i < n; ++i) x[i] = x0[order[i]], y[i] = y0[order[i]];
+  }
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     sph::NeighborGrid grid(box, 0.23);
@@ -278,6 +290,9 @@ TEST(NeighborGrid, RowsInTheFixedOrderWhenTheListGrowsOrShrinks) {
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicX) { check_rows(true, false); }
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountPeriodicXY) { check_rows(true, true); }
 TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountClosedBox) { check_rows(false, false); }
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountSortedByCellPeriodicX) { check_rows(true, false, true); }
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountSortedByCellPeriodicXY) { check_rows(true, true, true); }
+TEST(NeighborGrid, RowsInTheFixedOrderOnAnyThreadCountSortedByCellClosedBox) { check_rows(false, false, true); }
 
 // Particles on the box's edges and corners, and just inside them, in boxes
 // from the smallest a periodic side allows (three cells) up: every row holds
