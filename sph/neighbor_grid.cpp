@@ -267,7 +267,8 @@ size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
     const Sorted& s = t.sorted;
-    scratch += (t.own.capacity() + s.index.capacity() + s.start.capacity() + s.next.capacity()) * sizeof(int) +
+    scratch += (t.own.capacity() + t.keys.capacity() + t.count.capacity() + s.index.capacity() + s.start.capacity() +
+                s.next.capacity()) * sizeof(int) +
                (s.x.capacity() + s.y.capacity()) * sizeof(double) + s.read.capacity() +
                s.held.capacity() + s.across.capacity();
     for (const Candidates& c : t.candidates)
@@ -276,7 +277,7 @@ size_t NeighborGrid::bytes() const {
   }
   return scratch + (list_.capacity() + building_.capacity()) * sizeof(int) +
          (list_begin_.capacity() + list_split_.capacity() + list_end_.capacity() + place_.capacity()) * sizeof(size_t) +
-         (key_of_.capacity() + slot_of_.capacity() + histogram_.capacity() + run_start_.capacity()) * sizeof(int) +
+         (slot_of_.capacity() + run_start_.capacity()) * sizeof(int) +
          runs_.capacity() * sizeof(Run) + (x_built_.size() + y_built_.size()) * sizeof(double);
 }
 
@@ -337,14 +338,15 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
   build(x, y, fluid);
 }
 
-bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, int fluid) {
+bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, int fluid, int* key_of, bool record) {
   const int cells = cell_count();
   bool moved = false;
   // The cell of particles [i, i + count), cell_of() one by one.
   const auto scalar = [&](int i, int count) {
     for (int e = i + count; i < e; ++i) {
-      double xi = x_built_[i] = x[i], yi = y_built_[i] = y[i];
-      key_of_[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
+      double xi = x[i], yi = y[i];
+      if (record) x_built_[i] = xi, y_built_[i] = yi;
+      key_of[i] = cell_of(xi, yi) + (i >= fluid ? cells : 0);
       moved |= (xi != x[i]) | (yi != y[i]);
     }
   };
@@ -361,8 +363,10 @@ bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, i
   constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
   for (; i + 8 <= hi; i += 8) {
     const __m512d vx = _mm512_loadu_pd(x + i), vy = _mm512_loadu_pd(y + i);
-    _mm512_storeu_pd(x_built_.data() + i, vx);
-    _mm512_storeu_pd(y_built_.data() + i, vy);
+    if (record) {
+      _mm512_storeu_pd(x_built_.data() + i, vx);
+      _mm512_storeu_pd(y_built_.data() + i, vy);
+    }
     // (maskz forms: GCC 12 warns about the plain ones' undefined sources.)
     const auto cell = [](__m512d v, __m512d origin, __m512d width) {
       const __m512d u = _mm512_div_pd(_mm512_sub_pd(v, origin), width);
@@ -381,7 +385,7 @@ bool NeighborGrid::sort_keys(const double* x, const double* y, int lo, int hi, i
     const __mmask8 is_boundary = _mm256_cmpge_epi32_mask(_mm256_add_epi32(_mm256_set1_epi32(i), lanes),
                                                          _mm256_set1_epi32(fluid));
     key = _mm256_mask_add_epi32(key, is_boundary, key, boundary);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(key_of_.data() + i), key);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(key_of + i), key);
   }
 #endif
   scalar(i, hi - i);
@@ -405,17 +409,15 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   const int cells = cell_count(), keys = 2 * cells;
   x_built_.resize(n);
   y_built_.resize(n);
-  key_of_.resize(n);
   slot_of_.resize(n);
   for (auto* v : {&list_begin_, &list_split_, &list_end_}) v->resize(static_cast<size_t>(n));
 
-  // Every phase splits the particles into the same contiguous blocks, one a
-  // thread. Each thread counts its block's keys; after one barrier, each
-  // sorts the particles its rows read from all counts and keys (a stable
-  // counting sort, so their order is the serial sort's whatever the thread
-  // count), and builds its rows. Buffers for the most threads the region
-  // can have, sized before it (one barrier fewer); each thread clears its
-  // own counts.
+  // Each thread builds the rows of one contiguous block of particles. It
+  // finds and counts the keys of all particles itself, sorts the particles
+  // its rows read (a stable counting sort, so their order is the serial
+  // sort's whatever the thread count), and builds its rows: no barrier,
+  // and no thread reads a line another writes. Buffers for the most
+  // threads the region can have, sized before it.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -429,8 +431,9 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     sorted.read.resize(keys);
     sorted.held.resize(cells);
     sorted.across.resize(cells);
+    thread_lists_[t].keys.resize(n);
+    thread_lists_[t].count.resize(keys);
   }
-  histogram_.resize(static_cast<size_t>(team) * keys);
   // Each block's rows go straight to their place in the list: where the
   // last build's rows of the same block would leave an eighth to spare
   // (the blocks' shares of its list if the blocks changed), so no thread
@@ -535,13 +538,16 @@ void NeighborGrid::blocks_holding(const unsigned char* held, unsigned char* acro
   }
 }
 
-// The counting sort of the whole, restricted to the keys block [lo, hi)'s
-// rows read: every thread's counts give the slots, and a pass over all
-// particles in index order places those of the keys read, so each key's
-// particles keep their order (the serial sort's, whatever the thread count).
-void NeighborGrid::sort_read_cells(Sorted& sorted, int n, int lo, int hi, const double* x, const double* y,
-                                   int threads) {
+// The counting sort of all particles, restricted to the keys block [lo,
+// hi)'s rows read: the thread's counts of all keys give the slots, and a
+// pass over all particles in index order places those of the keys read, so
+// each key's particles keep their order (the serial sort's, whatever the
+// thread count). `outside`: a particle lay outside the box along a periodic side.
+void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi, const double* x, const double* y,
+                                   int threads, bool outside) {
   const int cells = cell_count(), keys = 2 * cells;
+  Sorted& sorted = scratch.sorted;
+  const int* key_of = scratch.keys.data();
   unsigned char* read = sorted.read.data();
   // The keys the rows read: both kinds' keys of every cell in the 3x3
   // block of a cell holding one of the thread's particles (one thread: all).
@@ -551,7 +557,7 @@ void NeighborGrid::sort_read_cells(Sorted& sorted, int n, int lo, int hi, const 
     unsigned char* held = sorted.held.data();
     std::fill(held, held + cells, 0);
     for (int i = lo; i < hi; ++i) {
-      const int key = key_of_[i];
+      const int key = key_of[i];
       held[key < cells ? key : key - cells] = 1;
     }
     blocks_holding(held, sorted.across.data(), read);
@@ -562,11 +568,8 @@ void NeighborGrid::sort_read_cells(Sorted& sorted, int n, int lo, int hi, const 
   int* next = sorted.next.data();
   int m = 0;
   for (int k = 0; k < keys; ++k) {
-    const int* c = histogram_.data() + k;
-    int count = 0;
-    for (int u = 0; u < threads; ++u) count += c[static_cast<size_t>(u) * keys];
     start[k] = next[k] = m;
-    m += read[k] ? count : 0;
+    m += read[k] ? scratch.count[k] : 0;
   }
   start[keys] = m;
   // kBlock readable slots past the last (zeros; the list loops mask them).
@@ -584,49 +587,50 @@ void NeighborGrid::sort_read_cells(Sorted& sorted, int n, int lo, int hi, const 
   double *xs = sorted.x.data(), *ys = sorted.y.data();
   int* index = sorted.index.data();
   const auto place = [&](int i) {
-    const int s = next[key_of_[i]]++;
+    const int s = next[key_of[i]]++;
     index[s] = i;
     xs[s] = x[i];
     ys[s] = y[i];
     return s;
   };
   for (int i = 0; i < lo; ++i)
-    if (read[key_of_[i]]) place(i);
+    if (read[key_of[i]]) place(i);
   for (int i = lo; i < hi; ++i) slot_of_[i] = place(i);
   for (int i = hi; i < n; ++i)
-    if (read[key_of_[i]]) place(i);
+    if (read[key_of[i]]) place(i);
   // The sorted positions in their cells' images (the runs' shifts assume them).
-  bool outside = false;
-  for (int u = 0; u < threads; ++u) outside |= thread_lists_[u].outside;
   if (outside)
     for (int s = 0; s < m; ++s) cell_of(xs[s], ys[s]);
 }
 
-// Thread t of `threads`' share of build(): its block's keys and counts,
-// then its own sort of the particles its rows read, then its block's rows,
-// in their place in the list.
+// Thread t of `threads`' share of build(): all particles' keys and counts
+// (its block's positions recorded for update()), its own sort of the
+// particles its block's rows read, then those rows, in their place in the list.
 void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
                               int threads) {
   const int cells = cell_count(), keys = 2 * cells;
   const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
   const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
-  int* count = histogram_.data() + static_cast<size_t>(t) * keys;
+  ThreadScratch& scratch = thread_lists_[t];
+  int* key = scratch.keys.data();
+  int* count = scratch.count.data();
+  // The other blocks' keys too: computing them costs less than a barrier
+  // and reading them from the cores that computed them (docs/performance.md).
+  bool outside = sort_keys(x, y, lo, hi, fluid, key, true);
+  if (threads > 1) outside |= sort_keys(x, y, 0, lo, fluid, key, false) | sort_keys(x, y, hi, n, fluid, key, false);
   std::fill(count, count + keys, 0);
-  thread_lists_[t].outside = sort_keys(x, y, lo, hi, fluid);
-  for (int i = lo; i < hi; ++i) ++count[key_of_[i]];
-  team_barrier(threads);
+  for (int i = 0; i < n; ++i) ++count[key[i]];
   // Fluid particles sorted before the one they follow (out_of_order()), the
   // first of the block against the last of the one before.
   {
     int descents = 0;
-    for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key_of_[i] < key_of_[i - 1];
-    thread_lists_[t].descents = descents;
+    for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key[i] < key[i - 1];
+    scratch.descents = descents;
   }
-  sort_read_cells(thread_lists_[t].sorted, n, lo, hi, x, y, threads);
+  sort_read_cells(scratch, n, lo, hi, x, y, threads, outside);
 
   // The block's rows in its place (one thread: the whole list, growing it
   // as need be), else, if they outgrow it, in the thread's own buffer.
-  ThreadScratch& scratch = thread_lists_[t];
   const bool placed = threads + 1 <= static_cast<int>(place_.size());  // place_ is for this many threads
   scratch.in_own = false;
   if (threads == 1) {
@@ -649,6 +653,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
   int victim = 0;  // the cache entry a new cell takes, round robin
   const double *xs = scratch.sorted.x.data(), *ys = scratch.sorted.y.data();
+  const int* key_of = scratch.keys.data();
   const double r2 = support2_;
   size_t used = at;
   // A pair's second row, built into a spare buffer, is copied into place
@@ -659,7 +664,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   const int* pending = nullptr;
   size_t pending_at = 0, pending_size = 0;
   for (int a = lo; a < hi;) {
-    const int key = key_of_[a], cell = key < cells ? key : key - cells;
+    const int key = key_of[a], cell = key < cells ? key : key - cells;
     // The last few cells' candidates stay: particles sorted by a grid of
     // slightly other cells (the solver's, another skin) alternate
     // between neighbouring cells of this one, up to the four a cell of
@@ -681,7 +686,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
     if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
     // Two rows at once when the next particle shares the cell and kind:
     // the second row into a spare buffer, later after the first.
-    const bool pair = a + 1 < hi && key_of_[a + 1] == key;
+    const bool pair = a + 1 < hi && key_of[a + 1] == key;
     int* out[2] = {buf.data(), scratch.spare[spare].data()};
     size_t ends[2] = {used, 0}, splits[2];
     const bool is_fluid = a < fluid;

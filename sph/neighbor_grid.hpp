@@ -16,12 +16,12 @@
 // contiguous candidate array that consecutive particles of the cell share,
 // two rows at a time, and the distance test and the packing of accepted
 // indices run sixteen candidates at a time where AVX-512 is available. On
-// several threads each thread sorts the particles its block's rows read
-// into its own arrays (its particles' cells and their neighbours), so it
-// reads no line another core has just written, and writes its rows
-// straight into their place in the list, sized from the last build, so no
-// thread waits for another's count and no rows are copied (see
-// entry_span()); one barrier, after the counts.
+// several threads each thread finds all particles' cells itself and sorts
+// the particles its block's rows read into its own arrays (its particles'
+// cells and their neighbours), so it reads no line another core has just
+// written, and writes its rows straight into their place in the list,
+// sized from the last build, so no thread waits for another and no rows
+// are copied (see entry_span()); no barrier.
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -216,8 +216,7 @@ class NeighborGrid {
   // its own particles' cells, sorted by key as the whole sort would
   // (stable): key k's at [start[k], start[k + 1]), empty for a key it does
   // not read. Each thread sorts its own from the keys and positions, so
-  // its rows read no line another core has just written (on this VM a
-  // block's rows cost a third more when they did: docs/performance.md).
+  // its rows read no line another core has just written.
   struct Sorted {
     DoubleList x, y;  // positions, in their cells' images (the runs' shifts assume them)
     IntList index;    // particle indices
@@ -230,7 +229,10 @@ class NeighborGrid {
     size_t used = 0;  // entries of this thread's block at the last build
     bool in_own = false;  // whether the last build's rows went to `own`
     int descents = 0;     // its block's share of out_of_order()
-    bool outside = false;  // whether one of its particles lay outside the box along a periodic side
+    // Every particle's sort key: its cell for fluid particles, cell_count() +
+    // its cell for boundary ones, so each cell's fluid and boundary
+    // particles form two slot ranges; and each key's particles.
+    std::vector<int> keys, count;
     Sorted sorted;
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
@@ -250,10 +252,6 @@ class NeighborGrid {
   double cell_w_, cell_h_;
   std::vector<Run> runs_;       // each cell's block, cell c's at [run_start_[c], run_start_[c+1])
   std::vector<int> run_start_;
-  // Sort keys: cell for fluid particles, cell_count() + cell for boundary
-  // ones, so each cell's fluid and boundary particles form two slot ranges.
-  std::vector<int> key_of_;    // key of each particle
-  std::vector<int> histogram_; // per thread and key: count
   std::vector<int> slot_of_;   // each particle's slot in its own thread's Sorted
   // Neighbour lists in compressed rows: particle a's are list_[list_begin_[a] ..
   // list_end_[a]), its boundary part from list_split_[a]; a block's rows
@@ -291,17 +289,19 @@ class NeighborGrid {
   void size_cells();
   // The adaptive skin for a largest displacement per update() call of `d` [m].
   double adapted_skin(double d) const;
-  // Particles [lo, hi)'s sort keys into key_of_ (their positions into
-  // x_built_, y_built_); whether one lay outside the box along a periodic side.
-  bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid);
+  // Particles [lo, hi)'s sort keys into key_of (their positions into
+  // x_built_, y_built_ if `record`); whether one lay outside the box along
+  // a periodic side.
+  bool sort_keys(const double* x, const double* y, int lo, int hi, int fluid, int* key_of, bool record);
   // Cell `cell`'s candidates from a thread's sorted particles into c.
   void gather(int cell, const Sorted& sorted, Candidates& c) const;
   // read[c] for every cell c: whether a cell of c's 3x3 block (the cells
   // its runs cover) has held[] set; `across` is scratch of a cell each.
   void blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const;
-  // The Sorted of the thread of block [lo, hi) of `threads` (all keys
-  // counted, in key_of_ and histogram_).
-  void sort_read_cells(Sorted& sorted, int n, int lo, int hi, const double* x, const double* y, int threads);
+  // The Sorted of the thread of block [lo, hi) of `threads`, from its
+  // keys and counts of all particles.
+  void sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi, const double* x, const double* y, int threads,
+                       bool outside);
   static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);

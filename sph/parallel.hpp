@@ -1,11 +1,12 @@
 // Passes over the particles on the OpenMP team, in contiguous blocks of
-// the range, one a thread, and the team itself for passes with barriers
-// (the list rebuild). With one thread the pass runs in place, outside
-// any parallel region: GCC's libgomp makes a futex system call at every
-// join and barrier even for a team of one, about 1 us on the development
-// VM, and a force evaluation has seven passes (docs/performance.md,
-// "Parallel regions on one thread"). Each iteration must write only its own
-// slots: the result is then the same on any thread count, bit for bit.
+// the range, one a thread, and the team itself for passes that split
+// their work themselves (the list rebuild). With one thread the pass runs
+// in place, outside any parallel region: GCC's libgomp makes a futex
+// system call at every join and barrier even for a team of one, about 1 us
+// on the development VM, and a force evaluation has seven passes
+// (docs/performance.md, "Parallel regions on one thread"). Each iteration
+// must write only its own slots: the result is then the same on any thread
+// count, bit for bit.
 #pragma once
 
 #ifdef _OPENMP
@@ -34,14 +35,6 @@ inline void on_team(const Part& part) {
   }
 #endif
   part(0, 1);
-}
-
-// A barrier of the team on_team() runs; none in a team of one, where it
-// would cost a futex call and wait for nobody.
-inline void team_barrier([[maybe_unused]] int threads) {
-  if (threads > 1) {
-#pragma omp barrier
-  }
 }
 
 // Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [begin, end),
