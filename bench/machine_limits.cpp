@@ -7,13 +7,18 @@
 // fork and join cost: an empty parallel loop, and a barrier, on one thread
 // and on the whole team (a pass over the particles pays one region); and the
 // fused multiply-adds of the whole team together, each thread on its own
-// registers: what the cores give when nothing is shared between them.
+// registers: what the cores give when nothing is shared between them; and
+// how long a cache line written by one thread takes to reach another and
+// come back (what anything two threads share costs: on this VM it changes
+// by several times from one minute to the next, with where the host runs
+// the two cores, docs/performance.md).
 //
 //   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
 #include "sph/simd.hpp"
 
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -93,6 +98,31 @@ double omp_cost(double budget, int threads, int kind) {
   return (per_barriers - per_region) / 64;
 }
 
+// Seconds a cache line takes from thread 0 to thread 1 and back: the two
+// take turns advancing one counter, each spinning until it is its turn.
+// 0 if the region did not get two threads.
+double line_round_trip(double budget) {
+  omp_set_num_threads(2);
+  bool pair = true;
+  const double per = 1.0 / rate(budget, 1, [&pair](long reps) {
+    alignas(64) std::atomic<long> turn{0};
+#pragma omp parallel
+    {
+      const long me = omp_get_thread_num();
+      if (omp_get_num_threads() != 2) {
+        pair = false;  // every thread writes the same value
+      } else {
+        for (long r = 0; r < reps; ++r) {
+          while (turn.load(std::memory_order_acquire) != 2 * r + me) {
+          }
+          turn.store(2 * r + me + 1, std::memory_order_release);
+        }
+      }
+    }
+  });
+  return pair ? per : 0.0;
+}
+
 int main(int argc, char** argv) {
   double budget = 0.5;
   for (int i = 1; i < argc; ++i) {
@@ -134,6 +164,12 @@ int main(int argc, char** argv) {
     });
     std::printf("| fused multiply-add, %d threads together | %.3g flop/s | %.2f x one thread |\n", team, together,
                 together / fma);
+    if (omp_get_num_procs() > 1) {  // spinning threads on one core would take turns at the scheduler's pace
+      const double trip = line_round_trip(budget);
+      if (trip > 0)
+        std::printf("| a cache line from thread 0 to thread 1 and back | %.3g ns | %.0f cycles |\n", 1e9 * trip,
+                    trip * hz);
+    }
   }
   return 0;
 }
