@@ -9,9 +9,9 @@
 // fused multiply-adds of the whole team together, each thread on its own
 // registers: what the cores give when nothing is shared between them; and
 // how long a cache line written by one thread takes to reach another and
-// come back (what anything two threads share costs: on this VM it changes
-// by several times from one minute to the next, with where the host runs
-// the two cores, docs/performance.md).
+// come back (what anything two threads share costs: on the development VM
+// it changes by several times from one minute to the next,
+// docs/performance.md).
 //
 //   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
 #include "sph/simd.hpp"
@@ -103,15 +103,14 @@ double omp_cost(double budget, int threads, int kind) {
 // 0 if the region did not get two threads.
 double line_round_trip(double budget) {
   omp_set_num_threads(2);
-  bool pair = true;
-  const double per = 1.0 / rate(budget, 1, [&pair](long reps) {
+  int team = 2;
+  const double per = 1.0 / rate(budget, 1, [&team](long reps) {
     alignas(64) std::atomic<long> turn{0};
 #pragma omp parallel
     {
       const long me = omp_get_thread_num();
-      if (omp_get_num_threads() != 2) {
-        pair = false;  // every thread writes the same value
-      } else {
+      if (me == 0) team = omp_get_num_threads();
+      if (omp_get_num_threads() == 2) {
         for (long r = 0; r < reps; ++r) {
           while (turn.load(std::memory_order_acquire) != 2 * r + me) {
           }
@@ -120,7 +119,7 @@ double line_round_trip(double budget) {
       }
     }
   });
-  return pair ? per : 0.0;
+  return team == 2 ? per : 0.0;
 }
 
 int main(int argc, char** argv) {

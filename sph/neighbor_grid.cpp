@@ -267,7 +267,7 @@ size_t NeighborGrid::bytes() const {
   size_t scratch = 0;
   for (const auto& t : thread_lists_) {
     const Sorted& s = t.sorted;
-    scratch += (t.own.capacity() + t.keys.capacity() + t.count.capacity() + s.index.capacity() + s.start.capacity() +
+    scratch += (t.own.capacity() + t.key_of.capacity() + t.count.capacity() + s.index.capacity() + s.start.capacity() +
                 s.next.capacity()) * sizeof(int) +
                (s.x.capacity() + s.y.capacity()) * sizeof(double) + s.read.capacity() +
                s.held.capacity() + s.across.capacity();
@@ -416,7 +416,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // finds and counts the keys of all particles itself, sorts the particles
   // its rows read (a stable counting sort, so their order is the serial
   // sort's whatever the thread count), and builds its rows: no barrier,
-  // and no thread reads a line another writes. Buffers for the most
+  // and the threads share only the positions. Buffers for the most
   // threads the region can have, sized before it.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
@@ -431,7 +431,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     sorted.read.resize(keys);
     sorted.held.resize(cells);
     sorted.across.resize(cells);
-    thread_lists_[t].keys.resize(n);
+    thread_lists_[t].key_of.resize(n);
     thread_lists_[t].count.resize(keys);
   }
   // Each block's rows go straight to their place in the list: where the
@@ -547,7 +547,7 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi
                                    int threads, bool outside) {
   const int cells = cell_count(), keys = 2 * cells;
   Sorted& sorted = scratch.sorted;
-  const int* key_of = scratch.keys.data();
+  const int* key_of = scratch.key_of.data();
   unsigned char* read = sorted.read.data();
   // The keys the rows read: both kinds' keys of every cell in the 3x3
   // block of a cell holding one of the thread's particles (one thread: all).
@@ -612,10 +612,11 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
   const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
   const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
   ThreadScratch& scratch = thread_lists_[t];
-  int* key = scratch.keys.data();
+  int* key = scratch.key_of.data();
   int* count = scratch.count.data();
-  // The other blocks' keys too: computing them costs less than a barrier
-  // and reading them from the cores that computed them (docs/performance.md).
+  // The other blocks' keys too: on two threads computing them costs less
+  // than a barrier and reading them from the core that computed them
+  // (docs/performance.md); the work does not shrink with more threads.
   bool outside = sort_keys(x, y, lo, hi, fluid, key, true);
   if (threads > 1) outside |= sort_keys(x, y, 0, lo, fluid, key, false) | sort_keys(x, y, hi, n, fluid, key, false);
   std::fill(count, count + keys, 0);
@@ -653,7 +654,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
   int victim = 0;  // the cache entry a new cell takes, round robin
   const double *xs = scratch.sorted.x.data(), *ys = scratch.sorted.y.data();
-  const int* key_of = scratch.keys.data();
+  const int* key_of = scratch.key_of.data();
   const double r2 = support2_;
   size_t used = at;
   // A pair's second row, built into a spare buffer, is copied into place

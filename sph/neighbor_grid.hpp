@@ -1,7 +1,7 @@
 // Cell-linked list: particles binned into square cells no smaller than the
 // list radius, so all neighbours of a particle lie in its 3x3 block of
-// cells. build() sorts particles into cells (counting sort, O(N), stable,
-// on all threads) and then records each particle's neighbours within the
+// cells. build() sorts particles into cells (counting sort, O(N) on each
+// thread, stable) and then records each particle's neighbours within the
 // support once, so the density, boundary and force passes walk short lists
 // instead of testing every candidate in nine cells three times. Lists reach
 // `support + skin` (Verlet lists) and update() rebuilds them only once some
@@ -18,10 +18,12 @@
 // indices run sixteen candidates at a time where AVX-512 is available. On
 // several threads each thread finds all particles' cells itself and sorts
 // the particles its block's rows read into its own arrays (its particles'
-// cells and their neighbours), so it reads no line another core has just
-// written, and writes its rows straight into their place in the list,
-// sized from the last build, so no thread waits for another and no rows
-// are copied (see entry_span()); no barrier.
+// cells and their neighbours), so the threads share only the positions
+// they are given, and writes its rows straight into their place in the
+// list, sized from the last build, so no thread waits for another and no
+// rows are copied (see entry_span()); no barrier. The sort's work is
+// therefore O(N) on every thread: it does not shrink with more threads
+// (measured on two, docs/performance.md).
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -215,8 +217,8 @@ class NeighborGrid {
   // The particles a thread's rows read, those of the cells in the blocks of
   // its own particles' cells, sorted by key as the whole sort would
   // (stable): key k's at [start[k], start[k + 1]), empty for a key it does
-  // not read. Each thread sorts its own from the keys and positions, so
-  // its rows read no line another core has just written.
+  // not read. Each thread sorts its own from its keys and the positions,
+  // so its rows read no sorted positions another core has just written.
   struct Sorted {
     DoubleList x, y;  // positions, in their cells' images (the runs' shifts assume them)
     IntList index;    // particle indices
@@ -231,8 +233,8 @@ class NeighborGrid {
     int descents = 0;     // its block's share of out_of_order()
     // Every particle's sort key: its cell for fluid particles, cell_count() +
     // its cell for boundary ones, so each cell's fluid and boundary
-    // particles form two slot ranges; and each key's particles.
-    std::vector<int> keys, count;
+    // particles form two slot ranges; and each key's count over all particles.
+    std::vector<int> key_of, count;
     Sorted sorted;
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn

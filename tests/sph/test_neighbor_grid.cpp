@@ -333,7 +333,7 @@ void check_edges(bool periodic_x, bool periodic_y, double lx, double ly, bool by
     ys.swap(sy);
   }
   Eigen::ArrayXd x = Eigen::Map<Eigen::ArrayXd>(xs.data(), n), y = Eigen::Map<Eigen::ArrayXd>(ys.data(), n);
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     sph::NeighborGrid grid(box, support);
     grid.build(x, y, fluid);
@@ -357,6 +357,15 @@ TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSmallestPeriodicBox) { check_e
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicXY) { check_edges(true, true, 2.3, 1.7); }
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForcePeriodicX) { check_edges(true, false, 1.3, 1.1); }
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForceClosedBox) { check_edges(false, false, 1.3, 1.1); }
+// A closed box one cell wide and two cells high (list radius 0.33): each
+// thread's cells and their neighbours reach past no side.
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceClosedBoxOfOneByTwoCells) { check_edges(false, false, 0.5, 0.7); }
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellClosedBoxOfOneByTwoCells) {
+  check_edges(false, false, 0.5, 0.7, true);
+}
+TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellClosedBoxOfTwoByOneCells) {
+  check_edges(false, false, 0.7, 0.5, true);
+}
 // Particles in cell order, as the solver keeps them: consecutive rows share
 // their cell's candidates.
 TEST(NeighborGrid, EdgeParticlesListedAsBruteForceSortedByCellSmallestPeriodicBox) {
