@@ -16,7 +16,6 @@
 #endif
 
 namespace sph {
-
 void counting_sort(const std::vector<int>& keys, int key_count, std::vector<int>& start,
                    std::vector<int>& order) {
   const int n = static_cast<int>(keys.size());
