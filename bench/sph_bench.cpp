@@ -8,17 +8,21 @@
 //                         particle of it) x evaluations per step x steps / time
 //   ns / particle / step = 1e9 / particle-updates per second
 //   peak bytes / particle = peak resident memory of the row's process up to
-//                         the end of the timed steps (setup included) over
-//                         what it held before building the run, / particles
+//                         the end of the first fifth of the timed steps
+//                         (setup included; before the rebuild timing below
+//                         adds its own lists) over what it held before
+//                         building the run, / particles
 //   rebuilds = neighbour-list rebuilds during the timed steps (the lists are
 //              rebuilt only once a particle has moved half the skin)
 //   rebuilds / step = rebuilds / steps timed
 //   skin / support = the skin of the run's lists after the timed steps (with
 //                    sph.skin: adaptive, the one its last rebuild chose)
-//   one rebuild / step  = time of one forced rebuild of lists with that skin
-//                         (the fastest of five segments) / time of one step
-//                         without a rebuild (the mean over the timed steps
-//                         that did not rebuild, fastest segment)
+//   one rebuild / step  = time of one forced rebuild of lists at the run's
+//                         skin, timed right after each fifth of the timed
+//                         steps on its positions, so in the same minutes as
+//                         the steps (the fastest of the five) / time of one
+//                         step without a rebuild (the mean over the timed
+//                         steps that did not rebuild, fastest fifth)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run
 //                   spends rebuilding, over its time without rebuilds
 //   reorder / step      = reorders during the timed steps / steps timed x one
@@ -86,6 +90,13 @@ long resident_bytes() {
   long pages = 0, resident = 0;
   statm >> pages >> resident;
   return resident * sysconf(_SC_PAGESIZE);
+}
+
+// The process's peak resident memory so far.
+double peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss * 1024.0;
 }
 
 std::vector<double> parse_list(const char* text) {
@@ -171,7 +182,8 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
   // reported (this VM's speed drifts by +-15 % over seconds), and its time
   // per step over the steps that did not rebuild.
   int steps = 0;
-  r.step_s = r.quiet_step_s = 1e300;
+  r.step_s = r.quiet_step_s = r.build_s = 1e300;
+  bool peak_read = false;
   for (int segment = 0; segment < 5; ++segment) {
     int k = 0, quiet = 0;
     double quiet_s = 0, wall_s = 0;
@@ -201,6 +213,25 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     r.step_s = std::min(r.step_s, wall_s / k);
     r.quiet_step_s = std::min(r.quiet_step_s, quiet_s / quiet);
     steps += k;
+    if (!peak_read) {
+      // Before the grid below adds its own lists (the run's sizes settle
+      // in its first rebuilds, well within a segment).
+      r.peak_bytes = peak_resident_bytes();
+      peak_read = true;
+    }
+    // Neighbour search alone, right after the segment's steps, so the
+    // rebuilds and the steps are timed in the same minutes (this VM's speed
+    // moves between minutes): forced rebuilds of lists at the run's skin
+    // then, of the positions then.
+    sph::NeighborGrid grid(sim.setup().box, sim.support(), sim.neighbor_skin() / sim.support());
+    grid.build(P.x, P.y, P.fluid);  // sizes its buffers
+    const auto tb = Clock::now();
+    int builds = 0;
+    while (seconds_since(tb) < 0.04 * budget_s || builds < 2) {
+      grid.build(P.x, P.y, P.fluid);
+      ++builds;
+    }
+    r.build_s = std::min(r.build_s, seconds_since(tb) / builds);
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
   r.reorders = sim.reorders() - reorders0;
@@ -211,26 +242,9 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     r.replay_s /= steps;
     r.replay_skin = replay->skin() / sim.support();
   }
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  r.peak_bytes = usage.ru_maxrss * 1024.0;  // before the grid below adds its own lists
-
-  // Neighbour search alone: forced rebuilds of the run's own lists, at the
-  // skin its grid has after the timed steps (adaptive: the skin its last
-  // rebuild chose).
   r.skin = sim.neighbor_skin() / sim.support();
   sph::NeighborGrid grid(sim.setup().box, sim.support(), r.skin);
   grid.build(P.x, P.y, P.fluid);
-  r.build_s = 1e300;
-  for (int segment = 0; segment < 5; ++segment) {  // the fastest of five, as the steps
-    const auto tb = Clock::now();
-    int builds = 0;
-    while (seconds_since(tb) < 0.04 * budget_s || builds < 2) {
-      grid.build(P.x, P.y, P.fluid);
-      ++builds;
-    }
-    r.build_s = std::min(r.build_s, seconds_since(tb) / builds);
-  }
 
   // Reordering by cell, on a copy of the particles, with the rebuild it forces.
   sph::Particles copy = P;
