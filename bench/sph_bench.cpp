@@ -8,7 +8,8 @@
 //                         particle of it) x evaluations per step x steps / time
 //   ns / particle / step = 1e9 / particle-updates per second
 //   peak bytes / particle = peak resident memory of the row's process up to
-//                         the end of the first fifth of the timed steps
+//                         the end of the first fifth of the timed steps in
+//                         which the run rebuilt its lists, or of the last
 //                         (setup included; before the rebuild timing below
 //                         adds its own lists) over what it held before
 //                         building the run, / particles
@@ -20,7 +21,8 @@
 //   one rebuild / step  = time of one forced rebuild of lists at the run's
 //                         skin, timed right after each fifth of the timed
 //                         steps on its positions, so in the same minutes as
-//                         the steps (the fastest of the five) / time of one
+//                         the steps, from the fifth the peak memory is read
+//                         in on (the fastest of those) / time of one
 //                         step without a rebuild (the mean over the timed
 //                         steps that did not rebuild, fastest fifth)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run
@@ -213,9 +215,11 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     r.step_s = std::min(r.step_s, wall_s / k);
     r.quiet_step_s = std::min(r.quiet_step_s, quiet_s / quiet);
     steps += k;
+    // The run's memory is all there once it has rebuilt its lists (its
+    // second list buffer), or at the end: its peak is read then, before
+    // the grid below adds lists of its own.
     if (!peak_read) {
-      // Before the grid below adds its own lists (the run's sizes settle
-      // in its first rebuilds, well within a segment).
+      if (sim.neighbor_list_builds() == builds0 && segment < 4) continue;
       r.peak_bytes = peak_resident_bytes();
       peak_read = true;
     }
