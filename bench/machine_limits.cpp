@@ -11,7 +11,8 @@
 // how long a cache line written by one thread takes to reach another and
 // come back (what anything two threads share costs: on the development VM
 // it changes by several times from one minute to the next,
-// docs/performance.md).
+// docs/performance.md); and how fast one thread, and the whole team,
+// read and write memory beyond the caches.
 //
 //   build/bin/machine_limits [--seconds S]     (default 0.5 s a measurement)
 #include "sph/simd.hpp"
@@ -122,6 +123,42 @@ double line_round_trip(double budget) {
   return team == 2 ? per : 0.0;
 }
 
+// Bytes a second that `threads` threads read (write = false) or write
+// in a buffer larger than the caches, each thread its own contiguous part,
+// `budget` seconds of whole passes (the first, untimed, maps the pages).
+double memory_rate(double budget, int threads, bool write, std::vector<double>& buffer) {
+  omp_set_num_threads(threads);
+  const long n = static_cast<long>(buffer.size());
+  double* data = buffer.data();
+  const auto pass = [&](double value) {
+#pragma omp parallel
+    {
+      const long t = omp_get_thread_num(), k = omp_get_num_threads();
+      const long lo = n * t / k / sph::simd::kLanes * sph::simd::kLanes;
+      const long hi = n * (t + 1) / k / sph::simd::kLanes * sph::simd::kLanes;
+      if (write) {
+        std::fill(data + lo, data + hi, value);
+      } else {
+        Vec sum[4] = {0.0, 0.0, 0.0, 0.0};  // independent adds: the loads set the pace
+        for (long i = lo; i + 4 * sph::simd::kLanes <= hi; i += 4 * sph::simd::kLanes)
+          for (int c = 0; c < 4; ++c)
+            sum[c] += Vec(data + i + c * sph::simd::kLanes, std::experimental::element_aligned);
+        keep(sum);
+      }
+    }
+  };
+  pass(1.0);
+  long passes = 0;
+  double s = 0.0;
+  const auto t0 = Clock::now();
+  do {
+    pass(static_cast<double>(passes));
+    ++passes;
+    s = std::chrono::duration<double>(Clock::now() - t0).count();
+  } while (s < budget);
+  return passes * static_cast<double>(n) * sizeof(double) / s;
+}
+
 int main(int argc, char** argv) {
   double budget = 0.5;
   for (int i = 1; i < argc; ++i) {
@@ -163,6 +200,15 @@ int main(int argc, char** argv) {
     });
     std::printf("| fused multiply-add, %d threads together | %.3g flop/s | %.2f x one thread |\n", team, together,
                 together / fma);
+    // Memory: 256 MB, beyond any cache here.
+    std::vector<double> buffer(32L << 20);
+    for (const bool write : {false, true}) {
+      const double one = memory_rate(budget, 1, write, buffer), all = memory_rate(budget, team, write, buffer);
+      std::printf("| memory %s, 256 MB, one thread | %.3g GB/s | %.2f bytes |\n", write ? "written" : "read",
+                  one / 1e9, one / hz);
+      std::printf("| memory %s, 256 MB, %d threads together | %.3g GB/s | %.2f x one thread |\n",
+                  write ? "written" : "read", team, all / 1e9, all / one);
+    }
     if (omp_get_num_procs() > 1) {  // spinning threads on one core would take turns at the scheduler's pace
       const double trip = line_round_trip(budget);
       if (trip > 0)
