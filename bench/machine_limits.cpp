@@ -192,6 +192,18 @@ int main(int argc, char** argv) {
     std::printf("| OpenMP barrier, %d thread(s) | %.3g us | %.0f cycles |\n", threads, 1e6 * barrier, barrier * hz);
     if (team == 1) break;
   }
+  // Memory: 256 MB, beyond any cache here; the team together too.
+  std::vector<double> buffer(32L << 20);
+  for (const bool write : {false, true}) {
+    const char* what = write ? "written" : "read";
+    const double one = memory_rate(budget, 1, write, buffer);
+    std::printf("| memory %s, 256 MB, one thread | %.3g GB/s | %.2f bytes |\n", what, one / 1e9, one / hz);
+    if (team > 1) {
+      const double all = memory_rate(budget, team, write, buffer);
+      std::printf("| memory %s, 256 MB, %d threads together | %.3g GB/s | %.2f x one thread |\n", what, team,
+                  all / 1e9, all / one);
+    }
+  }
   if (team > 1) {
     omp_set_num_threads(team);
     const double together = rate(budget, 2.0 * lanes * kChains * team, [](long r) {
@@ -200,15 +212,6 @@ int main(int argc, char** argv) {
     });
     std::printf("| fused multiply-add, %d threads together | %.3g flop/s | %.2f x one thread |\n", team, together,
                 together / fma);
-    // Memory: 256 MB, beyond any cache here.
-    std::vector<double> buffer(32L << 20);
-    for (const bool write : {false, true}) {
-      const double one = memory_rate(budget, 1, write, buffer), all = memory_rate(budget, team, write, buffer);
-      std::printf("| memory %s, 256 MB, one thread | %.3g GB/s | %.2f bytes |\n", write ? "written" : "read",
-                  one / 1e9, one / hz);
-      std::printf("| memory %s, 256 MB, %d threads together | %.3g GB/s | %.2f x one thread |\n",
-                  write ? "written" : "read", team, all / 1e9, all / one);
-    }
     if (omp_get_num_procs() > 1) {  // spinning threads on one core would take turns at the scheduler's pace
       const double trip = line_round_trip(budget);
       if (trip > 0)
