@@ -25,6 +25,10 @@
 //   leapfrog:  r^{n+1} = r* + (dt/2) v^{n+1} + dt (v~ - v)(r*)
 // both adding dt^2/2 a_b to a step's displacement, as the kick-drift-kick
 // scheme of Adami, Hu & Adams (2013) does. Boundary particles have v~ = v.
+//
+// The updates run on each thread's blocks of the fluid and the boundary
+// particles (sph::for_particle_blocks()), the particles its pair loops read
+// next; each particle's update is the same arithmetic on any thread count.
 #pragma once
 
 #include "sph/config.hpp"
@@ -83,7 +87,6 @@ class ModifiedEuler final : public Integrator {
   bool ends_evaluated() const override { return true; }
 
  private:
-  void save(const Particles& P);
 
   Box box_;
   bool density_;

@@ -298,31 +298,36 @@ void NeighborGrid::update(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int 
   if (x.size() != x_built_.size() || skin_ <= 0.0 || fluid != fluid_built_) return build(x, y, fluid);
   ++calls_since_build_;
   // The largest displacement since the build (it also sets the adaptive
-  // skin): Box::min_image without branches, kLanes particles at a time.
+  // skin), on the blocks the integrator moved (sph/parallel.hpp):
+  // Box::min_image without branches, kLanes particles at a time.
   namespace stdx = std::experimental;
   using simd::Vec;
   const double lx = box_.periodic_x ? box_.lx() : 0.0, ly = box_.periodic_y ? box_.ly() : 0.0;
-  const Eigen::Index n = x.size();
-  Vec most = 0.0;
-  Eigen::Index i = 0;
-  for (; i + simd::kLanes <= n; i += simd::kLanes) {
-    Vec dx = Vec(&x[i], stdx::element_aligned) - Vec(&x_built_[i], stdx::element_aligned);
-    Vec dy = Vec(&y[i], stdx::element_aligned) - Vec(&y_built_[i], stdx::element_aligned);
-    Vec sx = 0.0, sy = 0.0;
-    stdx::where(dx > 0.5 * lx, sx) = lx;
-    stdx::where(dx < -0.5 * lx, sx) = -lx;
-    stdx::where(dy > 0.5 * ly, sy) = ly;
-    stdx::where(dy < -0.5 * ly, sy) = -ly;
-    dx -= sx;
-    dy -= sy;
-    most = stdx::max(most, dx * dx + dy * dy);
-  }
-  double moved2 = stdx::hmax(most);
-  for (; i < n; ++i) {
-    double dx = x[i] - x_built_[i], dy = y[i] - y_built_[i];
-    box_.min_image(dx, dy);
-    moved2 = std::max(moved2, dx * dx + dy * dy);
-  }
+  const int n = static_cast<int>(x.size());
+  const double *px = x.data(), *py = y.data(), *bx = x_built_.data(), *by = y_built_.data();
+  const double moved2 = max_over_particle_blocks(fluid < 0 || fluid > n ? n : fluid, n, [&](int lo, int hi) {
+    Vec most = 0.0;
+    int i = lo;
+    for (; i + simd::kLanes <= hi; i += simd::kLanes) {
+      Vec dx = Vec(px + i, stdx::element_aligned) - Vec(bx + i, stdx::element_aligned);
+      Vec dy = Vec(py + i, stdx::element_aligned) - Vec(by + i, stdx::element_aligned);
+      Vec sx = 0.0, sy = 0.0;
+      stdx::where(dx > 0.5 * lx, sx) = lx;
+      stdx::where(dx < -0.5 * lx, sx) = -lx;
+      stdx::where(dy > 0.5 * ly, sy) = ly;
+      stdx::where(dy < -0.5 * ly, sy) = -ly;
+      dx -= sx;
+      dy -= sy;
+      most = stdx::max(most, dx * dx + dy * dy);
+    }
+    double block_most = stdx::hmax(most);
+    for (; i < hi; ++i) {
+      double dx = px[i] - bx[i], dy = py[i] - by[i];
+      box_.min_image(dx, dy);
+      block_most = std::max(block_most, dx * dx + dy * dy);
+    }
+    return block_most;
+  });
   const bool stale = moved2 > 0.25 * skin_ * skin_;
   if (policy_.adaptive) {
     // Rebuilding early pays too once the best skin is under half the
@@ -411,7 +416,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   slot_of_.resize(n);
   for (auto* v : {&list_begin_, &list_split_, &list_end_}) v->resize(static_cast<size_t>(n));
 
-  // Each thread builds the rows of one contiguous block of particles. It
+  // Each thread builds the rows of its block of particles: its block of
+  // the fluid ones and its block of the boundary ones, the blocks the
+  // step's passes give it (sph::particle_blocks()), so the rows, their
+  // offsets and the built positions are written on the thread that reads
+  // them in the steps that follow. It
   // finds and counts the keys of all particles itself, sorts the particles
   // its rows read (a stable counting sort, so their order is the serial
   // sort's whatever the thread count), and builds its rows: no barrier,
@@ -440,11 +449,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // outgrows its place (rare: the first build, a list grown by more than
   // an eighth) is built again in its thread's own buffer, and then every
   // block is copied to one contiguous list after the region.
-  const bool same_blocks = split_n_ == n && split_threads_ == team;
+  const bool same_blocks = split_n_ == n && split_fluid_ == fluid && split_threads_ == team;
   place_.assign(static_cast<size_t>(team) + 1, 0);
   for (int t = 0; t < team; ++t) {
-    const long lo = static_cast<long>(n) * t / team, hi = static_cast<long>(n) * (t + 1) / team;
-    const size_t last = same_blocks ? thread_lists_[t].used : previous * (hi - lo) / std::max(n, 1);
+    const long size = particle_blocks(fluid, n, t, team).size();
+    const size_t last = same_blocks ? thread_lists_[t].used : previous * size / std::max(n, 1);
     place_[t + 1] = place_after(place_[t], last);
   }
   if (building_.size() < place_[team]) {
@@ -458,6 +467,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     build_part(x.data(), y.data(), n, fluid, previous, t, team_size);
   });
   split_n_ = n;
+  split_fluid_ = fluid;
   split_threads_ = threads;
   entries_ = 0;
   bool moved = false;
@@ -485,15 +495,15 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   }
   size_t at = 0;
   for (int t = 0; t < threads; ++t) {
-    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    const ParticleBlocks b = particle_blocks(fluid, n, t, threads);
     ThreadScratch& scratch = thread_lists_[t];
-    if (lo == hi) continue;
-    const size_t from = list_begin_[lo];
+    if (b.size() == 0) continue;
+    const size_t from = scratch.first;
     const int* source = (scratch.in_own ? scratch.own.data() : building_.data()) + from;
     std::copy(source, source + scratch.used, list_.data() + at);
-    for (int a = lo; a < hi; ++a)
-      for (auto* v : {&list_begin_, &list_split_, &list_end_}) (*v)[a] = (*v)[a] - from + at;
+    for (const auto& [lo, hi] : {std::pair(b.fluid_lo, b.fluid_hi), std::pair(b.boundary_lo, b.boundary_hi)})
+      for (int a = lo; a < hi; ++a)
+        for (auto* v : {&list_begin_, &list_split_, &list_end_}) (*v)[a] = (*v)[a] - from + at;
     at += scratch.used;
     IntList().swap(scratch.own);  // the next build has room in place
   }
@@ -537,13 +547,13 @@ void NeighborGrid::blocks_holding(const unsigned char* held, unsigned char* acro
   }
 }
 
-// The counting sort of all particles, restricted to the keys block [lo,
-// hi)'s rows read: the thread's counts of all keys give the slots, and a
-// pass over all particles in index order places those of the keys read, so
-// each key's particles keep their order (the serial sort's, whatever the
-// thread count). `outside`: a particle lay outside the box along a periodic side.
-void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi, const double* x, const double* y,
-                                   int threads, bool outside) {
+// The counting sort of all particles, restricted to the keys the rows of
+// the thread's particles `own` read: the thread's counts of all keys give
+// the slots, and a pass over all particles in index order places those of
+// the keys read, so each key's particles keep their order (the serial
+// sort's, whatever the thread count). `outside`: a particle lay outside the box along a periodic side.
+void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, const ParticleBlocks& own, const double* x,
+                                   const double* y, int threads, bool outside) {
   const int cells = cell_count(), keys = 2 * cells;
   Sorted& sorted = scratch.sorted;
   const int* key_of = scratch.key_of.data();
@@ -555,10 +565,11 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi
   } else {
     unsigned char* held = sorted.held.data();
     std::fill(held, held + cells, 0);
-    for (int i = lo; i < hi; ++i) {
-      const int key = key_of[i];
-      held[key < cells ? key : key - cells] = 1;
-    }
+    for (const auto& [lo, hi] : {std::pair(own.fluid_lo, own.fluid_hi), std::pair(own.boundary_lo, own.boundary_hi)})
+      for (int i = lo; i < hi; ++i) {
+        const int key = key_of[i];
+        held[key < cells ? key : key - cells] = 1;
+      }
     blocks_holding(held, sorted.across.data(), read);
     std::copy(read, read + cells, read + cells);
   }
@@ -592,11 +603,18 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi
     ys[s] = y[i];
     return s;
   };
-  for (int i = 0; i < lo; ++i)
-    if (read[key_of[i]]) place(i);
-  for (int i = lo; i < hi; ++i) slot_of_[i] = place(i);
-  for (int i = hi; i < n; ++i)
-    if (read[key_of[i]]) place(i);
+  const auto others = [&](int from, int to) {
+    for (int i = from; i < to; ++i)
+      if (read[key_of[i]]) place(i);
+  };
+  const auto mine = [&](int from, int to) {
+    for (int i = from; i < to; ++i) slot_of_[i] = place(i);
+  };
+  others(0, own.fluid_lo);
+  mine(own.fluid_lo, own.fluid_hi);
+  others(own.fluid_hi, own.boundary_lo);
+  mine(own.boundary_lo, own.boundary_hi);
+  others(own.boundary_hi, n);
   // The sorted positions in their cells' images (the runs' shifts assume them).
   if (outside)
     for (int s = 0; s < m; ++s) cell_of(xs[s], ys[s]);
@@ -608,47 +626,50 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi
 void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
                               int threads) {
   const int cells = cell_count(), keys = 2 * cells;
-  const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
-  const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+  const ParticleBlocks own = particle_blocks(fluid, n, t, threads);
   ThreadScratch& scratch = thread_lists_[t];
   int* key = scratch.key_of.data();
   int* count = scratch.count.data();
   // The other blocks' keys too: on two threads computing them costs less
   // than a barrier and reading them from the core that computed them
   // (docs/performance.md); the work does not shrink with more threads.
-  bool outside = sort_keys(x, y, lo, hi, fluid, key, true);
-  if (threads > 1) outside |= sort_keys(x, y, 0, lo, fluid, key, false) | sort_keys(x, y, hi, n, fluid, key, false);
+  bool outside = sort_keys(x, y, own.fluid_lo, own.fluid_hi, fluid, key, true) |
+                 sort_keys(x, y, own.boundary_lo, own.boundary_hi, fluid, key, true);
+  if (threads > 1)
+    outside |= sort_keys(x, y, 0, own.fluid_lo, fluid, key, false) |
+               sort_keys(x, y, own.fluid_hi, own.boundary_lo, fluid, key, false) |
+               sort_keys(x, y, own.boundary_hi, n, fluid, key, false);
   std::fill(count, count + keys, 0);
   for (int i = 0; i < n; ++i) ++count[key[i]];
   // Fluid particles sorted before the one they follow (out_of_order()), the
   // first of the block against the last of the one before.
   {
     int descents = 0;
-    for (int i = std::max(lo, 1); i < std::min(hi, fluid); ++i) descents += key[i] < key[i - 1];
+    for (int i = std::max(own.fluid_lo, 1); i < own.fluid_hi; ++i) descents += key[i] < key[i - 1];
     scratch.descents = descents;
   }
-  sort_read_cells(scratch, n, lo, hi, x, y, threads, outside);
+  sort_read_cells(scratch, n, own, x, y, threads, outside);
 
   // The block's rows in its place (one thread: the whole list, growing it
   // as need be), else, if they outgrow it, in the thread's own buffer.
   const bool placed = threads + 1 <= static_cast<int>(place_.size());  // place_ is for this many threads
   scratch.in_own = false;
   if (threads == 1) {
-    build_rows(scratch, building_, 0, building_.size(), true, lo, hi, fluid);
-  } else if (!placed || !build_rows(scratch, building_, place_[t], place_[t + 1], false, lo, hi, fluid)) {
-    const size_t expect = previous / std::max(n, 1) * (hi - lo) * 9 / 8 + 1024;
+    build_rows(scratch, building_, 0, building_.size(), true, own, fluid);
+  } else if (!placed || !build_rows(scratch, building_, place_[t], place_[t + 1], false, own, fluid)) {
+    const size_t expect = previous / std::max(n, 1) * own.size() * 9 / 8 + 1024;
     if (scratch.own.size() < expect) scratch.own.resize(expect);
-    build_rows(scratch, scratch.own, 0, scratch.own.size(), true, lo, hi, fluid);
+    build_rows(scratch, scratch.own, 0, scratch.own.size(), true, own, fluid);
     scratch.in_own = true;
   }
 }
 
-// Rows of the block [lo, hi): the fluid part over the candidates' fluid
+// Rows of the particles `own`: the fluid part over the candidates' fluid
 // slots, then (fluid particles only) their boundary slots, both gathered
 // into one contiguous candidate array per cell, reused while consecutive
 // particles share a cell.
-bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable, int lo,
-                              int hi, int fluid) {
+bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable,
+                              const ParticleBlocks& own, int fluid) {
   const int cells = cell_count();
   for (Candidates& c : scratch.candidates) c.cell = -1;  // positions changed since the last build
   int victim = 0;  // the cache entry a new cell takes, round robin
@@ -656,6 +677,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   const int* key_of = scratch.key_of.data();
   const double r2 = support2_;
   size_t used = at;
+  scratch.first = at;
   // A pair's second row, built into a spare buffer, is copied into place
   // only once the next rows are built: at once, the copy's loads would
   // wait for the row's many overlapping stores to reach the cache. The
@@ -663,63 +685,66 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   int spare = 0;
   const int* pending = nullptr;
   size_t pending_at = 0, pending_size = 0;
-  for (int a = lo; a < hi;) {
-    const int key = key_of[a], cell = key < cells ? key : key - cells;
-    // The last few cells' candidates stay: particles sorted by a grid of
-    // slightly other cells (the solver's, another skin) alternate
-    // between neighbouring cells of this one, up to the four a cell of
-    // the other grid overlaps.
-    int hit = 0;
-    while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
-    if (hit == kCached) {
-      hit = victim;
-      victim = (victim + 1) % kCached;
-      gather(cell, scratch.sorted, scratch.candidates[hit]);
-    }
-    const Candidates& cand = scratch.candidates[hit];
-    const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
-    if (used + 2 * room > limit) {
-      if (!growable) return false;
-      buf.resize((used + 2 * room) * 9 / 8 + 1024);
-      limit = buf.size();
-    }
-    if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
-    // Two rows at once when the next particle shares the cell and kind:
-    // the second row into a spare buffer, later after the first.
-    const bool pair = a + 1 < hi && key_of[a + 1] == key;
-    int* out[2] = {buf.data(), scratch.spare[spare].data()};
-    size_t ends[2] = {used, 0}, splits[2];
-    const bool is_fluid = a < fluid;
-    if (pair) {
-      if (cand.shifted)
-        rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-      else
-        rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-    } else {
-      if (cand.shifted)
-        rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-      else
-        rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
-    }
-    list_begin_[a] = used;
-    list_split_[a] = splits[0];
-    list_end_[a] = used = ends[0];
-    // The previous pair's second row, before these rows (exactly: the
-    // row after it is in place).
-    if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
-    pending = nullptr;
-    if (pair) {
-      if (ends[1] > 0) {
-        pending = out[1];
-        pending_at = used;
-        pending_size = ends[1];
-        spare ^= 1;
+  // The fluid block's rows, then the boundary block's, one after the other.
+  for (const auto& [lo, hi] : {std::pair(own.fluid_lo, own.fluid_hi), std::pair(own.boundary_lo, own.boundary_hi)}) {
+    for (int a = lo; a < hi;) {
+      const int key = key_of[a], cell = key < cells ? key : key - cells;
+      // The last few cells' candidates stay: particles sorted by a grid of
+      // slightly other cells (the solver's, another skin) alternate
+      // between neighbouring cells of this one, up to the four a cell of
+      // the other grid overlaps.
+      int hit = 0;
+      while (hit < kCached && scratch.candidates[hit].cell != cell) ++hit;
+      if (hit == kCached) {
+        hit = victim;
+        victim = (victim + 1) % kCached;
+        gather(cell, scratch.sorted, scratch.candidates[hit]);
       }
-      list_begin_[a + 1] = used;
-      list_split_[a + 1] = used + splits[1];
-      list_end_[a + 1] = used += ends[1];
+      const Candidates& cand = scratch.candidates[hit];
+      const size_t room = static_cast<size_t>(cand.end) + kBlock;  // one row's most writes
+      if (used + 2 * room > limit) {
+        if (!growable) return false;
+        buf.resize((used + 2 * room) * 9 / 8 + 1024);
+        limit = buf.size();
+      }
+      if (scratch.spare[spare].size() < room) scratch.spare[spare].resize(room * 9 / 8 + 64);
+      // Two rows at once when the next particle shares the cell and kind:
+      // the second row into a spare buffer, later after the first.
+      const bool pair = a + 1 < hi && key_of[a + 1] == key;
+      int* out[2] = {buf.data(), scratch.spare[spare].data()};
+      size_t ends[2] = {used, 0}, splits[2];
+      const bool is_fluid = a < fluid;
+      if (pair) {
+        if (cand.shifted)
+          rows_of<true, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 2>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      } else {
+        if (cand.shifted)
+          rows_of<true, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+        else
+          rows_of<false, 1>(cand, a, is_fluid, xs, ys, slot_of_.data(), r2, out, ends, splits);
+      }
+      list_begin_[a] = used;
+      list_split_[a] = splits[0];
+      list_end_[a] = used = ends[0];
+      // The previous pair's second row, before these rows (exactly: the
+      // row after it is in place).
+      if (pending) copy_exact(pending, out[0] + pending_at, static_cast<int>(pending_size));
+      pending = nullptr;
+      if (pair) {
+        if (ends[1] > 0) {
+          pending = out[1];
+          pending_at = used;
+          pending_size = ends[1];
+          spare ^= 1;
+        }
+        list_begin_[a + 1] = used;
+        list_split_[a + 1] = used + splits[1];
+        list_end_[a + 1] = used += ends[1];
+      }
+      a += pair ? 2 : 1;
     }
-    a += pair ? 2 : 1;
   }
   if (used + kOverrun > limit) {  // an empty block: no row checked the room
     if (!growable) return false;

@@ -16,10 +16,12 @@
 // contiguous candidate array that consecutive particles of the cell share,
 // two rows at a time, and the distance test and the packing of accepted
 // indices run sixteen candidates at a time where AVX-512 is available. On
-// several threads each thread finds all particles' cells itself and sorts
-// the particles its block's rows read into its own arrays (its particles'
-// cells and their neighbours), so the threads share only the positions
-// they are given, and writes its rows straight into their place in the
+// several threads each thread takes the particles the step's passes give
+// it (its block of the fluid ones and its block of the boundary ones,
+// sph::particle_blocks()), finds all particles' cells itself and sorts
+// the particles its rows read into its own arrays (its particles' cells
+// and their neighbours), so the threads share only the positions they are
+// given, and writes its rows straight into their place in the
 // list, sized from the last build, so no thread waits for another and no
 // rows are copied (see entry_span()); no barrier. The sort's work is
 // therefore O(N) on every thread: it does not shrink with more threads
@@ -32,6 +34,7 @@
 #pragma once
 
 #include "sph/domain.hpp"
+#include "sph/parallel.hpp"
 
 #include <Eigen/Core>
 
@@ -228,6 +231,7 @@ class NeighborGrid {
   };
   struct ThreadScratch {
     IntList own;      // this thread's rows when they outgrow their place in the list
+    size_t first = 0;  // the slot of its first row at the last build (in `own` if in_own)
     size_t used = 0;  // entries of this thread's block at the last build
     bool in_own = false;  // whether the last build's rows went to `own`
     int descents = 0;     // its block's share of out_of_order()
@@ -248,7 +252,7 @@ class NeighborGrid {
   long builds_ = 0;
   size_t entries_ = 0;                // pair_count()
   double out_of_order_ = 0.0;
-  int split_n_ = -1, split_threads_ = 0;  // the particles and threads of the last build's blocks
+  int split_n_ = -1, split_fluid_ = -1, split_threads_ = 0;  // the last build's blocks: particles, fluid ones, threads
   long calls_since_build_ = 0;        // update() calls since the last build
   int nx_ = 0, ny_ = 0;
   double cell_w_, cell_h_;
@@ -300,17 +304,18 @@ class NeighborGrid {
   // read[c] for every cell c: whether a cell of c's 3x3 block (the cells
   // its runs cover) has held[] set; `across` is scratch of a cell each.
   void blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const;
-  // The Sorted of the thread of block [lo, hi) of `threads`, from its
-  // keys and counts of all particles.
-  void sort_read_cells(ThreadScratch& scratch, int n, int lo, int hi, const double* x, const double* y, int threads,
-                       bool outside);
+  // The Sorted of the thread whose particles are `own`, from its keys and
+  // counts of all particles.
+  void sort_read_cells(ThreadScratch& scratch, int n, const ParticleBlocks& own, const double* x, const double* y,
+                       int threads, bool outside);
   static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);
-  // Rows of particles [lo, hi) into buf from slot `at` on, below `limit`
-  // (growing buf if `growable`); false if they do not fit.
-  bool build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable, int lo, int hi,
-                  int fluid);
+  // Rows of the particles `own` (fluid block, then boundary block) into buf
+  // from slot `at` on, below `limit` (growing buf if `growable`); false if
+  // they do not fit.
+  bool build_rows(ThreadScratch& scratch, IntList& buf, size_t at, size_t limit, bool growable,
+                  const ParticleBlocks& own, int fluid);
 };
 
 }  // namespace sph

@@ -1,6 +1,10 @@
 // Passes over the particles on the OpenMP team, in contiguous blocks of
 // the range, one a thread, and the team itself for passes that split
-// their work themselves (the list rebuild). With one thread the pass runs
+// their work themselves (the list rebuild). Passes over all particles
+// (the integrator's, the list's displacement check, the rebuild) take the
+// fluid pass's block and the boundary pass's block on each thread
+// (particle_blocks()), so each particle's state is written and read on
+// one core from step to step. With one thread the pass runs
 // in place, outside any parallel region: GCC's libgomp makes a futex
 // system call at every join and barrier even for a team of one, about 1 us
 // on the development VM, and a force evaluation has seven passes
@@ -52,6 +56,59 @@ inline void for_blocks(int begin, int end, const Rows& rows) {
 template <class Rows>
 inline void for_blocks(int n, const Rows& rows) {
   for_blocks(0, n, rows);
+}
+
+// Thread t of `threads`' particles when the fluid ones are [0, fluid) and
+// the boundary ones [fluid, n): its block of each kind, the blocks
+// for_blocks() gives the fluid and the boundary passes.
+struct ParticleBlocks {
+  int fluid_lo, fluid_hi, boundary_lo, boundary_hi;
+  int size() const { return fluid_hi - fluid_lo + boundary_hi - boundary_lo; }
+};
+inline ParticleBlocks particle_blocks(int fluid, int n, int t, int threads) {
+  const long nf = fluid, nb = n - fluid;
+  return {static_cast<int>(nf * t / threads), static_cast<int>(nf * (t + 1) / threads),
+          fluid + static_cast<int>(nb * t / threads), fluid + static_cast<int>(nb * (t + 1) / threads)};
+}
+
+// Passes that do little per particle run on the team only from this many
+// particles: below, a fork and join (about 2 us on two threads,
+// docs/performance.md) costs more than the team saves.
+constexpr int kLightPassTeamFrom = 8192;
+
+// Calls rows(lo, hi) on each thread's fluid block and then its boundary
+// block (particle_blocks()), in one region: passes over all particles (the
+// integrator's updates) then write each particle's state on the thread
+// whose pair loops and list rebuild read it next.
+template <class Rows>
+inline void for_particle_blocks(int fluid, int n, const Rows& rows) {
+  const auto part = [&](int t, int threads) {
+    const ParticleBlocks b = particle_blocks(fluid, n, t, threads);
+    run_rows(rows, b.fluid_lo, b.fluid_hi);
+    run_rows(rows, b.boundary_lo, b.boundary_hi);
+  };
+  if (n < kLightPassTeamFrom) return part(0, 1);
+  on_team(part);
+}
+
+// The largest of most(lo, hi) >= 0 over the blocks for_particle_blocks()
+// gives, 0 for none: exact, so the same on any thread count.
+template <class Most>
+inline double max_over_particle_blocks(int fluid, int n, const Most& most) {
+  const auto part = [&](int t, int threads) {
+    const ParticleBlocks b = particle_blocks(fluid, n, t, threads);
+    const double f = most(b.fluid_lo, b.fluid_hi), w = most(b.boundary_lo, b.boundary_hi);
+    return f < w ? w : f;
+  };
+#ifdef _OPENMP
+  if (omp_get_max_threads() > 1 && n >= kLightPassTeamFrom) {
+    double result = 0.0;
+#pragma omp parallel reduction(max : result)
+    result = part(omp_get_thread_num(), omp_get_num_threads());
+    return result;
+  }
+#endif
+  return part(0, 1);
 }
 
 }  // namespace sph

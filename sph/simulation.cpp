@@ -1,5 +1,7 @@
 #include "sph/simulation.hpp"
 
+#include "sph/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -76,9 +78,12 @@ NeighborGrid::Skin Simulation::neighbor_skin_policy() const {
 
 void Simulation::evaluate(Particles& P) {
   forces_->evaluate(P, *grid_);
-  double amax2 = 0;
-  for (int a = 0; a < P.fluid; ++a) amax2 = std::max(amax2, P.ax[a] * P.ax[a] + P.ay[a] * P.ay[a]);
-  max_accel_ = std::sqrt(amax2);
+  const double *ax = P.ax.data(), *ay = P.ay.data();
+  max_accel_ = std::sqrt(max_over_particle_blocks(P.fluid, P.fluid, [&](int lo, int hi) {
+    double most = 0.0;
+    for (int a = lo; a < hi; ++a) most = std::max(most, ax[a] * ax[a] + ay[a] * ay[a]);
+    return most;
+  }));
 }
 
 double Simulation::transport_step(double dt) const {
