@@ -416,16 +416,15 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   slot_of_.resize(n);
   for (auto* v : {&list_begin_, &list_split_, &list_end_}) v->resize(static_cast<size_t>(n));
 
-  // Each thread builds the rows of its block of particles: its block of
-  // the fluid ones and its block of the boundary ones, the blocks the
-  // step's passes give it (sph::particle_blocks()), so the rows, their
-  // offsets and the built positions are written on the thread that reads
-  // them in the steps that follow. It
-  // finds and counts the keys of all particles itself, sorts the particles
-  // its rows read (a stable counting sort, so their order is the serial
-  // sort's whatever the thread count), and builds its rows: no barrier,
-  // and the threads share only the positions. Buffers for the most
-  // threads the region can have, sized before it.
+  // Each thread builds the rows of its particles: its block of the fluid
+  // ones and its block of the boundary ones, the blocks the step's passes
+  // give it (sph::particle_blocks()), so the rows, their offsets and the
+  // built positions are written on the thread that reads them in the
+  // steps that follow. It finds and counts the keys of all particles
+  // itself, sorts the particles its rows read (a stable counting sort, so
+  // their order is the serial sort's whatever the thread count), and
+  // builds its rows: no barrier, and the threads share only the positions.
+  // Buffers for the most threads the region can have, sized before it.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -501,7 +500,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     const size_t from = scratch.first;
     const int* source = (scratch.in_own ? scratch.own.data() : building_.data()) + from;
     std::copy(source, source + scratch.used, list_.data() + at);
-    for (const auto& [lo, hi] : {std::pair(b.fluid_lo, b.fluid_hi), std::pair(b.boundary_lo, b.boundary_hi)})
+    for (const auto& [lo, hi] : b.ranges())
       for (int a = lo; a < hi; ++a)
         for (auto* v : {&list_begin_, &list_split_, &list_end_}) (*v)[a] = (*v)[a] - from + at;
     at += scratch.used;
@@ -551,7 +550,8 @@ void NeighborGrid::blocks_holding(const unsigned char* held, unsigned char* acro
 // the thread's particles `own` read: the thread's counts of all keys give
 // the slots, and a pass over all particles in index order places those of
 // the keys read, so each key's particles keep their order (the serial
-// sort's, whatever the thread count). `outside`: a particle lay outside the box along a periodic side.
+// sort's, whatever the thread count). `outside`: a particle lay outside
+// the box along a periodic side.
 void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, const ParticleBlocks& own, const double* x,
                                    const double* y, int threads, bool outside) {
   const int cells = cell_count(), keys = 2 * cells;
@@ -565,7 +565,7 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, const Particle
   } else {
     unsigned char* held = sorted.held.data();
     std::fill(held, held + cells, 0);
-    for (const auto& [lo, hi] : {std::pair(own.fluid_lo, own.fluid_hi), std::pair(own.boundary_lo, own.boundary_hi)})
+    for (const auto& [lo, hi] : own.ranges())
       for (int i = lo; i < hi; ++i) {
         const int key = key_of[i];
         held[key < cells ? key : key - cells] = 1;
@@ -686,7 +686,7 @@ bool NeighborGrid::build_rows(ThreadScratch& scratch, IntList& buf, size_t at, s
   const int* pending = nullptr;
   size_t pending_at = 0, pending_size = 0;
   // The fluid block's rows, then the boundary block's, one after the other.
-  for (const auto& [lo, hi] : {std::pair(own.fluid_lo, own.fluid_hi), std::pair(own.boundary_lo, own.boundary_hi)}) {
+  for (const auto& [lo, hi] : own.ranges()) {
     for (int a = lo; a < hi;) {
       const int key = key_of[a], cell = key < cells ? key : key - cells;
       // The last few cells' candidates stay: particles sorted by a grid of

@@ -13,6 +13,9 @@
 // count, bit for bit.
 #pragma once
 
+#include <array>
+#include <utility>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -64,6 +67,8 @@ inline void for_blocks(int n, const Rows& rows) {
 struct ParticleBlocks {
   int fluid_lo, fluid_hi, boundary_lo, boundary_hi;
   int size() const { return fluid_hi - fluid_lo + boundary_hi - boundary_lo; }
+  // Both blocks as [lo, hi) ranges, the fluid one first.
+  std::array<std::pair<int, int>, 2> ranges() const { return {{{fluid_lo, fluid_hi}, {boundary_lo, boundary_hi}}}; }
 };
 inline ParticleBlocks particle_blocks(int fluid, int n, int t, int threads) {
   const long nf = fluid, nb = n - fluid;
@@ -83,9 +88,7 @@ constexpr int kLightPassTeamFrom = 8192;
 template <class Rows>
 inline void for_particle_blocks(int fluid, int n, const Rows& rows) {
   const auto part = [&](int t, int threads) {
-    const ParticleBlocks b = particle_blocks(fluid, n, t, threads);
-    run_rows(rows, b.fluid_lo, b.fluid_hi);
-    run_rows(rows, b.boundary_lo, b.boundary_hi);
+    for (const auto& [lo, hi] : particle_blocks(fluid, n, t, threads).ranges()) run_rows(rows, lo, hi);
   };
   if (n < kLightPassTeamFrom) return part(0, 1);
   on_team(part);
@@ -96,9 +99,12 @@ inline void for_particle_blocks(int fluid, int n, const Rows& rows) {
 template <class Most>
 inline double max_over_particle_blocks(int fluid, int n, const Most& most) {
   const auto part = [&](int t, int threads) {
-    const ParticleBlocks b = particle_blocks(fluid, n, t, threads);
-    const double f = most(b.fluid_lo, b.fluid_hi), w = most(b.boundary_lo, b.boundary_hi);
-    return f < w ? w : f;
+    double result = 0.0;
+    for (const auto& [lo, hi] : particle_blocks(fluid, n, t, threads).ranges()) {
+      const double m = most(lo, hi);
+      if (result < m) result = m;
+    }
+    return result;
   };
 #ifdef _OPENMP
   if (omp_get_max_threads() > 1 && n >= kLightPassTeamFrom) {
