@@ -94,14 +94,21 @@ inline void for_particle_blocks(int fluid, int n, const Rows& rows) {
   on_team(part);
 }
 
+// most(lo, hi), compiled once, as run_rows().
+template <class Most>
+[[gnu::noinline]] double run_most(const Most& most, int lo, int hi) {
+  return most(lo, hi);
+}
+
 // The largest of most(lo, hi) >= 0 over the blocks for_particle_blocks()
-// gives, 0 for none: exact, so the same on any thread count.
+// gives, 0 for none: exact, and each block's value from one compiled
+// copy, so the same on any thread count.
 template <class Most>
 inline double max_over_particle_blocks(int fluid, int n, const Most& most) {
   const auto part = [&](int t, int threads) {
     double result = 0.0;
     for (const auto& [lo, hi] : particle_blocks(fluid, n, t, threads).ranges()) {
-      const double m = most(lo, hi);
+      const double m = run_most(most, lo, hi);
       if (result < m) result = m;
     }
     return result;
