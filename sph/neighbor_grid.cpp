@@ -270,6 +270,9 @@ size_t NeighborGrid::bytes() const {
                 s.next.capacity()) * sizeof(int) +
                (s.x.capacity() + s.y.capacity()) * sizeof(double) + s.read.capacity() +
                s.held.capacity() + s.across.capacity();
+    for (const Halo& h : t.halo)
+      scratch += (h.index.capacity() + h.key.capacity()) * sizeof(int) +
+                 (h.x.capacity() + h.y.capacity()) * sizeof(double);
     for (const Candidates& c : t.candidates)
       scratch += c.index.capacity() * sizeof(int) +
                  (c.x.capacity() + c.y.capacity() + c.shift_x.capacity() + c.shift_y.capacity()) * sizeof(double);
@@ -420,11 +423,11 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
   // ones and its block of the boundary ones, the blocks the step's passes
   // give it (sph::particle_blocks()), so the rows, their offsets and the
   // built positions are written on the thread that reads them in the
-  // steps that follow. It finds and counts the keys of all particles
-  // itself, sorts the particles its rows read (a stable counting sort, so
-  // their order is the serial sort's whatever the thread count), and
-  // builds its rows: no barrier, and the threads share only the positions.
-  // Buffers for the most threads the region can have, sized before it.
+  // steps that follow. It finds its particles' keys, swaps halos with the
+  // other threads (build_part()), sorts the particles its rows read (a
+  // stable counting sort, so their order is the serial sort's whatever
+  // the thread count), and builds its rows. Buffers for the most threads
+  // the region can have, sized before it.
 #ifdef _OPENMP
   const int team = omp_get_max_threads();
 #else
@@ -435,11 +438,12 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     Sorted& sorted = thread_lists_[t].sorted;
     sorted.start.resize(static_cast<size_t>(keys) + 1);
     sorted.next.resize(keys);
-    sorted.read.resize(keys);
+    sorted.read.resize(cells);
     sorted.held.resize(cells);
     sorted.across.resize(cells);
     thread_lists_[t].key_of.resize(n);
     thread_lists_[t].count.resize(keys);
+    thread_lists_[t].halo.resize(team);
   }
   // Each block's rows go straight to their place in the list: where the
   // last build's rows of the same block would leave an eighth to spare
@@ -546,40 +550,71 @@ void NeighborGrid::blocks_holding(const unsigned char* held, unsigned char* acro
   }
 }
 
-// The counting sort of all particles, restricted to the keys the rows of
-// the thread's particles `own` read: the thread's counts of all keys give
-// the slots, and a pass over all particles in index order places those of
-// the keys read, so each key's particles keep their order (the serial
-// sort's, whatever the thread count). `outside`: a particle lay outside
-// the box along a periodic side.
-void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, const ParticleBlocks& own, const double* x,
-                                   const double* y, int threads, bool outside) {
-  const int cells = cell_count(), keys = 2 * cells;
-  Sorted& sorted = scratch.sorted;
+void NeighborGrid::send_halos(int t, int threads, const ParticleBlocks& own, const double* x, const double* y,
+                              bool outside) {
+  const int cells = cell_count();
+  ThreadScratch& scratch = thread_lists_[t];
   const int* key_of = scratch.key_of.data();
-  unsigned char* read = sorted.read.data();
-  // The keys the rows read: both kinds' keys of every cell in the 3x3
-  // block of a cell holding one of the thread's particles (one thread: all).
-  if (threads == 1) {
-    std::fill(read, read + keys, 1);
-  } else {
-    unsigned char* held = sorted.held.data();
-    std::fill(held, held + cells, 0);
-    for (const auto& [lo, hi] : own.ranges())
+  for (int u = 0; u < threads; ++u) {
+    if (u == t) continue;
+    const unsigned char* wants = thread_lists_[u].sorted.read.data();
+    Halo& h = scratch.halo[u];
+    const size_t most = static_cast<size_t>(own.size());
+    if (h.index.size() < most) {  // grows only: at most the thread's particles
+      const size_t grown = most * 9 / 8 + 64;
+      h.index.resize(grown);
+      h.key.resize(grown);
+      h.x.resize(grown);
+      h.y.resize(grown);
+    }
+    int m = 0;
+    for (const auto& [lo, hi] : own.ranges()) {
       for (int i = lo; i < hi; ++i) {
         const int key = key_of[i];
-        held[key < cells ? key : key - cells] = 1;
+        if (!wants[key < cells ? key : key - cells]) continue;
+        h.index[m] = i;
+        h.key[m] = key;
+        h.x[m] = x[i];
+        h.y[m] = y[i];
+        ++m;
       }
-    blocks_holding(held, sorted.across.data(), read);
-    std::copy(read, read + cells, read + cells);
+      if (lo == own.fluid_lo) h.fluid_end = m;
+    }
+    h.size = m;
+    h.outside = outside;
   }
-  // Their slots, from all threads' counts.
+}
+
+// The counting sort of all particles, restricted to those the rows of
+// thread t's particles `own` read: its own and the halos the other threads
+// sent it, counted by key and placed in index order, so each key's
+// particles keep their order (the serial sort's, whatever the thread
+// count). `outside`: one of them lay outside the box along a periodic side.
+void NeighborGrid::sort_read_cells(int t, int threads, const ParticleBlocks& own, const double* x, const double* y,
+                                   bool outside) {
+  const int keys = 2 * cell_count();
+  ThreadScratch& scratch = thread_lists_[t];
+  Sorted& sorted = scratch.sorted;
+  const int* key_of = scratch.key_of.data();
+  // The halo thread u sent this one.
+  const auto halo_from = [&](int u) -> const Halo& { return thread_lists_[u].halo[t]; };
+  int* count = scratch.count.data();
+  std::fill(count, count + keys, 0);
+  for (const auto& [lo, hi] : own.ranges())
+    for (int i = lo; i < hi; ++i) ++count[key_of[i]];
+  for (int u = 0; u < threads; ++u) {
+    if (u == t) continue;
+    const Halo& h = halo_from(u);
+    for (int s = 0; s < h.size; ++s) ++count[h.key[s]];
+    outside |= h.outside;
+  }
+  // Each key's slots; keys no row reads have none.
   int* start = sorted.start.data();
   int* next = sorted.next.data();
   int m = 0;
   for (int k = 0; k < keys; ++k) {
     start[k] = next[k] = m;
-    m += read[k] ? scratch.count[k] : 0;
+    m += count[k];
   }
   start[keys] = m;
   // kBlock readable slots past the last (zeros; the list loops mask them).
@@ -593,62 +628,69 @@ void NeighborGrid::sort_read_cells(ThreadScratch& scratch, int n, const Particle
   std::fill(sorted.x.data() + m, sorted.x.data() + m + kBlock, 0.0);
   std::fill(sorted.y.data() + m, sorted.y.data() + m + kBlock, 0.0);
   std::fill(sorted.index.data() + m, sorted.index.data() + m + kBlock, 0);
-  // The other threads' particles only where the rows read their keys.
+  // In index order: each thread's fluid block (this one's, or its halo's
+  // fluid part), then each thread's boundary block.
   double *xs = sorted.x.data(), *ys = sorted.y.data();
   int* index = sorted.index.data();
-  const auto place = [&](int i) {
-    const int s = next[key_of[i]]++;
+  const auto place = [&](int i, int key, double xi, double yi) {
+    const int s = next[key]++;
     index[s] = i;
-    xs[s] = x[i];
-    ys[s] = y[i];
+    xs[s] = xi;
+    ys[s] = yi;
     return s;
   };
-  const auto others = [&](int from, int to) {
-    for (int i = from; i < to; ++i)
-      if (read[key_of[i]]) place(i);
-  };
-  const auto mine = [&](int from, int to) {
-    for (int i = from; i < to; ++i) slot_of_[i] = place(i);
-  };
-  others(0, own.fluid_lo);
-  mine(own.fluid_lo, own.fluid_hi);
-  others(own.fluid_hi, own.boundary_lo);
-  mine(own.boundary_lo, own.boundary_hi);
-  others(own.boundary_hi, n);
+  for (const bool fluid_part : {true, false})
+    for (int u = 0; u < threads; ++u) {
+      if (u == t) {
+        const int lo = fluid_part ? own.fluid_lo : own.boundary_lo, hi = fluid_part ? own.fluid_hi : own.boundary_hi;
+        for (int i = lo; i < hi; ++i) slot_of_[i] = place(i, key_of[i], x[i], y[i]);
+        continue;
+      }
+      const Halo& h = halo_from(u);
+      const int from = fluid_part ? 0 : h.fluid_end, to = fluid_part ? h.fluid_end : h.size;
+      for (int s = from; s < to; ++s) place(h.index[s], h.key[s], h.x[s], h.y[s]);
+    }
   // The sorted positions in their cells' images (the runs' shifts assume them).
   if (outside)
     for (int s = 0; s < m; ++s) cell_of(xs[s], ys[s]);
 }
 
-// Thread t of `threads`' share of build(): all particles' keys and counts
-// (its block's positions recorded for update()), its own sort of the
-// particles its block's rows read, then those rows, in their place in the list.
+// Thread t of `threads`' share of build(): its particles' keys (their
+// positions recorded for update()); on several threads the cells its rows
+// read, a barrier, its halos for the other threads, a barrier; its sort of
+// the particles its rows read, then those rows, in their place in the list.
 void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
                               int threads) {
-  const int cells = cell_count(), keys = 2 * cells;
   const ParticleBlocks own = particle_blocks(fluid, n, t, threads);
   ThreadScratch& scratch = thread_lists_[t];
   int* key = scratch.key_of.data();
-  int* count = scratch.count.data();
-  // The other blocks' keys too: on two threads computing them costs less
-  // than a barrier and reading them from the core that computed them
-  // (docs/performance.md); the work does not shrink with more threads.
-  bool outside = sort_keys(x, y, own.fluid_lo, own.fluid_hi, fluid, key, true) |
-                 sort_keys(x, y, own.boundary_lo, own.boundary_hi, fluid, key, true);
-  if (threads > 1)
-    outside |= sort_keys(x, y, 0, own.fluid_lo, fluid, key, false) |
-               sort_keys(x, y, own.fluid_hi, own.boundary_lo, fluid, key, false) |
-               sort_keys(x, y, own.boundary_hi, n, fluid, key, false);
-  std::fill(count, count + keys, 0);
-  for (int i = 0; i < n; ++i) ++count[key[i]];
+  const bool outside = sort_keys(x, y, own.fluid_lo, own.fluid_hi, fluid, key, true) |
+                       sort_keys(x, y, own.boundary_lo, own.boundary_hi, fluid, key, true);
   // Fluid particles sorted before the one they follow (out_of_order()), the
-  // first of the block against the last of the one before.
+  // first of the block against the last of the one before (a fluid one).
   {
     int descents = 0;
-    for (int i = std::max(own.fluid_lo, 1); i < own.fluid_hi; ++i) descents += key[i] < key[i - 1];
+    if (own.fluid_lo >= 1 && own.fluid_lo < own.fluid_hi) {
+      double xb = x[own.fluid_lo - 1], yb = y[own.fluid_lo - 1];
+      descents += key[own.fluid_lo] < cell_of(xb, yb);
+    }
+    for (int i = own.fluid_lo + 1; i < own.fluid_hi; ++i) descents += key[i] < key[i - 1];
     scratch.descents = descents;
   }
-  sort_read_cells(scratch, n, own, x, y, threads, outside);
+  if (threads > 1) {
+    // The cells this thread's rows read: the 3x3 blocks of its particles' cells.
+    const int cells = cell_count();
+    Sorted& sorted = scratch.sorted;
+    unsigned char* held = sorted.held.data();
+    std::fill(held, held + cells, 0);
+    for (const auto& [lo, hi] : own.ranges())
+      for (int i = lo; i < hi; ++i) held[key[i] < cells ? key[i] : key[i] - cells] = 1;
+    blocks_holding(held, sorted.across.data(), sorted.read.data());
+    team_barrier();  // every thread's read cells known
+    send_halos(t, threads, own, x, y, outside);
+    team_barrier();  // every halo sent
+  }
+  sort_read_cells(t, threads, own, x, y, outside);
 
   // The block's rows in its place (one thread: the whole list, growing it
   // as need be), else, if they outgrow it, in the thread's own buffer.

@@ -18,14 +18,16 @@
 // indices run sixteen candidates at a time where AVX-512 is available. On
 // several threads each thread takes the particles the step's passes give
 // it (its block of the fluid ones and its block of the boundary ones,
-// sph::particle_blocks()), finds all particles' cells itself and sorts
-// the particles its rows read into its own arrays (its particles' cells
-// and their neighbours), so the threads share only the positions they are
-// given, and writes its rows straight into their place in the
-// list, sized from the last build, so no thread waits for another and no
-// rows are copied (see entry_span()); no barrier. The sort's work is
-// therefore O(N) on every thread: it does not shrink with more threads
-// (measured on two, docs/performance.md).
+// sph::particle_blocks()) and finds their cells; it tells the other
+// threads which cells its rows read (its particles' cells and their
+// neighbours) and, after a barrier, hands each of them the particles of
+// its blocks in the cells that thread reads (its halo: index, key,
+// position); after a second barrier it sorts its own particles and the
+// halos it was handed into its own arrays. So a thread reads only its own
+// particles' positions and the halos, which the block boundaries size,
+// and the sort's work shrinks with more threads. It writes its rows
+// straight into their place in the list, sized from the last build, so no
+// rows are copied (see entry_span()) (docs/performance.md).
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -220,14 +222,25 @@ class NeighborGrid {
   // The particles a thread's rows read, those of the cells in the blocks of
   // its own particles' cells, sorted by key as the whole sort would
   // (stable): key k's at [start[k], start[k + 1]), empty for a key it does
-  // not read. Each thread sorts its own from its keys and the positions,
-  // so its rows read no sorted positions another core has just written.
+  // not read. Each thread sorts its own from its particles and the halos
+  // the others handed it, so its rows read no sorted positions another
+  // core has just written.
   struct Sorted {
     DoubleList x, y;  // positions, in their cells' images (the runs' shifts assume them)
     IntList index;    // particle indices
     std::vector<int> start, next;  // each key's first slot; the next free one while sorting
-    std::vector<unsigned char> read;  // per key: whether the rows read it
+    std::vector<unsigned char> read;  // per cell: whether the rows read it (several threads)
     std::vector<unsigned char> held, across;  // per cell: blocks_holding()'s input and scratch
+  };
+  // A thread's particles in the cells another thread's rows read, in index
+  // order, its fluid ones [0, fluid_end), then its boundary ones [fluid_end,
+  // size); positions as given. `outside`: one of the thread's particles lay
+  // outside the box along a periodic side.
+  struct Halo {
+    IntList index, key;
+    DoubleList x, y;
+    int fluid_end = 0, size = 0;
+    bool outside = false;
   };
   struct ThreadScratch {
     IntList own;      // this thread's rows when they outgrow their place in the list
@@ -235,10 +248,13 @@ class NeighborGrid {
     size_t used = 0;  // entries of this thread's block at the last build
     bool in_own = false;  // whether the last build's rows went to `own`
     int descents = 0;     // its block's share of out_of_order()
-    // Every particle's sort key: its cell for fluid particles, cell_count() +
-    // its cell for boundary ones, so each cell's fluid and boundary
-    // particles form two slot ranges; and each key's count over all particles.
+    // The sort key of each of the thread's particles (slots of other
+    // threads' particles unset): its cell for fluid particles,
+    // cell_count() + its cell for boundary ones, so each cell's fluid and
+    // boundary particles form two slot ranges; and each key's count over
+    // the particles the thread sorts.
     std::vector<int> key_of, count;
+    std::vector<Halo> halo;  // halo[u]: this thread's particles thread u's rows read
     Sorted sorted;
     std::array<Candidates, kCached> candidates;  // the last cells gathered
     std::array<IntList, 2> spare;  // second rows built beside the first, in turn
@@ -304,10 +320,12 @@ class NeighborGrid {
   // read[c] for every cell c: whether a cell of c's 3x3 block (the cells
   // its runs cover) has held[] set; `across` is scratch of a cell each.
   void blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const;
-  // The Sorted of the thread whose particles are `own`, from its keys and
-  // counts of all particles.
-  void sort_read_cells(ThreadScratch& scratch, int n, const ParticleBlocks& own, const double* x, const double* y,
-                       int threads, bool outside);
+  // Thread t's particles `own` in the cells each other thread's rows read
+  // (their Sorted::read, complete) into its halos for them.
+  void send_halos(int t, int threads, const ParticleBlocks& own, const double* x, const double* y, bool outside);
+  // The Sorted of thread t, whose particles are `own`, from its keys and
+  // the halos the other threads sent it.
+  void sort_read_cells(int t, int threads, const ParticleBlocks& own, const double* x, const double* y, bool outside);
   static size_t place_after(size_t at, size_t last);
   // Thread t of `threads`' part of build() (in a parallel region, or alone).
   void build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t, int threads);

@@ -44,6 +44,14 @@ inline void on_team(const Part& part) {
   part(0, 1);
 }
 
+// Waits for every thread of the team at this point of an on_team() part
+// run on several threads (never call it on one: no region is open).
+inline void team_barrier() {
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+}
+
 // Calls rows(lo, hi) for contiguous blocks [lo, hi) covering [begin, end),
 // one a thread of the team, or rows(begin, end) with one thread. The hot
 // passes give it a member function over [lo, hi) (compiled once, its own
