@@ -58,6 +58,7 @@
 // step): --set sph.h_over_dx=1 --set time.integrator=leapfrog; later --set
 // options override these.
 #include "solver_node/solver_node.hpp"
+#include "sph/parallel.hpp"
 #include "sph/simulation.hpp"
 
 #include <omp.h>
@@ -226,16 +227,29 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     // Neighbour search alone, right after the segment's steps, so the
     // rebuilds and the steps are timed in the same minutes (this VM's speed
     // moves between minutes): forced rebuilds of lists at the run's skin
-    // then, of the positions then.
+    // then, of the positions then. Before each, the positions are written
+    // afresh on the threads the integrator's drift writes them on
+    // (sph::for_particle_blocks()), as before every rebuild of a run: a
+    // rebuild reads them from the cores that wrote them, as in the run.
     sph::NeighborGrid grid(sim.setup().box, sim.support(), sim.neighbor_skin() / sim.support());
-    grid.build(P.x, P.y, P.fluid);  // sizes its buffers
+    Eigen::ArrayXd bx = P.x, by = P.y;
+    const auto drift = [&] {
+      sph::for_particle_blocks(P.fluid, N, [&](int lo, int hi) {
+        for (int i = lo; i < hi; ++i) bx[i] = P.x[i], by[i] = P.y[i];
+      });
+    };
+    grid.build(bx, by, P.fluid);  // sizes its buffers
     const auto tb = Clock::now();
     int builds = 0;
+    double built_s = 0.0;
     while (seconds_since(tb) < 0.04 * budget_s || builds < 2) {
-      grid.build(P.x, P.y, P.fluid);
+      drift();
+      const auto t1 = Clock::now();
+      grid.build(bx, by, P.fluid);
+      built_s += seconds_since(t1);
       ++builds;
     }
-    r.build_s = std::min(r.build_s, seconds_since(tb) / builds);
+    r.build_s = std::min(r.build_s, built_s / builds);
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
   r.reorders = sim.reorders() - reorders0;
