@@ -136,7 +136,7 @@ class PairLoop final : public ForceEvaluator {
   template <bool kSummation>
   [[gnu::noinline]] void pair_geometry_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) {
     const bool keep_q = prm_.explicit_viscosity, keep_w = prm_.gradient_correction;
-    const int* first = grid.row(0).begin;  // entry e of the list is first[e]
+    const int* first = grid.first_slot();  // entry e of the list is first[e]
     const Kernel kern = k_;  // a local copy, not reloaded after each store
     const double w0 = kern.w(0.0), eps_h2 = eps_h2_, w_scale = kern.w_scale(), dw_scale = kern.dw_scale();
     const double r2_floor = 1e-12 * prm_.h * prm_.h;
@@ -249,7 +249,7 @@ class PairLoop final : public ForceEvaluator {
   [[gnu::noinline]] void background_push_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) const {
     const double *m = P.m.data(), *inv_rho = inv_rho_.data();
     const double* pack = pack_.data();
-    const int* first = grid.row(0).begin;
+    const int* first = grid.first_slot();
     const double scale = -0.5 * tau_ * prm_.transport_pressure;  // (dt/2) (-p_b)
     for (int a = lo; a < hi; ++a) {
       const NeighborGrid::Row row = grid.row(a);
@@ -408,7 +408,7 @@ class PairLoop final : public ForceEvaluator {
   // accelerate() of the fluid rows [lo, hi).
   template <bool kViscous, bool kCorrected, bool kContinuity, bool kResidual>
   [[gnu::noinline]] void accelerate_rows(Particles& P, const NeighborGrid& grid, int lo, int hi) const {
-    const int* first = grid.row(0).begin;
+    const int* first = grid.first_slot();
     auto entry = [&](const int* part) { return static_cast<size_t>(part - first); };
     const double *seen_u = seen_u_.data(), *seen_v = seen_v_.data();
     const WallContext<Kernel> ctx = context();

@@ -55,7 +55,7 @@ struct KernelGradientCorrection {
     for (Eigen::ArrayXd* c : {&a00, &a01, &a10, &a11, &cx, &cy}) c->resize(nf);  // no-op once sized
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data();
     const double w0 = k.w(0.0);
-    const int* first = grid.row(0).begin;
+    const int* first = grid.first_slot();
     auto stored = [](const double* v) { return Vec(v, simd::stdx::element_aligned); };
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {

@@ -244,7 +244,7 @@ class ImplicitViscosity {
     const double *x = P.x.data(), *y = P.y.data(), *m = P.m.data();
     const double nu = ctx.params.nu, eps_h2 = ctx.params.viscosity_eta * ctx.params.h * ctx.params.h;
     const double r2_floor = 1e-12 * ctx.params.h * ctx.params.h;  // as in the pair loop
-    const int* base = grid.row(0).begin;
+    const int* base = grid.first_slot();
     if constexpr (kFit) {
       // The fit's weights c_wf into w's row slots, its base, and the fit of
       // v^n (gu_, gv_) for the explicit share (87).
@@ -324,7 +324,7 @@ class ImplicitViscosity {
              double& av) const {
     using simd::Vec;
     const NeighborGrid::Row row = grid.row(a);
-    const int* base = grid.row(0).begin;
+    const int* base = grid.first_slot();
     const int count = static_cast<int>(row.fluid_end - row.begin);
     const double* e = coef_.data() + (row.begin - base);
     Vec acc_u = 0.0, acc_v = 0.0;
@@ -343,7 +343,7 @@ class ImplicitViscosity {
   // P.ax, P.ay (see the header).
   void finish(Particles& P, const NeighborGrid& grid, double dt) {
     const int nf = P.fluid;
-    const int* base = grid.row(0).begin;
+    const int* base = grid.first_slot();
     const double inv_dt = 1.0 / dt;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < nf; ++a) {
@@ -384,7 +384,7 @@ class ImplicitViscosity {
   // (kFit) The fit's linear part sum_f c_wf s_f of every boundary particle w
   // into gu_, gv_ (85); each w's own slots, in its row's order.
   void ghosts(const NeighborGrid& grid, int nf, int n, const double* su, const double* sv) {
-    const int* base = grid.row(0).begin;
+    const int* base = grid.first_slot();
 #pragma omp parallel for schedule(static)
     for (int w = nf; w < n; ++w) {
       const NeighborGrid::Row row = grid.row(w);
@@ -402,7 +402,7 @@ class ImplicitViscosity {
   // (kFit) theta dt sum_B k_aB (gu_, gv_)_B: the boundary columns of (86).
   void coupling(const NeighborGrid& grid, int a, double& cu, double& cv) const {
     const NeighborGrid::Row row = grid.row(a);
-    const double* e = coef_.data() + (row.fluid_end - grid.row(0).begin);
+    const double* e = coef_.data() + (row.fluid_end - grid.first_slot());
     cu = 0;
     cv = 0;
     for (const int* j = row.fluid_end; j != row.end; ++j, ++e) {

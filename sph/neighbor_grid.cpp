@@ -213,6 +213,37 @@ template <bool Shifted, int K>
   if (fluid) append_within<Shifted, K>(c, c.fluid_end, c.end, xa, ya, r2, none, out, n);
 }
 
+// each(key, first, size) for each run [first, first + size) of equal keys
+// in key[lo, hi), in order: the particles are mostly sorted by cell, so a
+// run's count is added once, not once a particle (a chain of increments
+// through one memory slot; measured faster for the counts, not for the
+// placing, which the memory's speed bounds, docs/performance.md).
+template <class Each>
+[[gnu::always_inline]] inline void for_key_runs(const int* key, int lo, int hi, const Each& each) {
+  for (int i = lo; i < hi;) {
+    const int k = key[i];
+    int j = i + 1;
+    while (j < hi && key[j] == k) ++j;
+    each(k, i, j - i);
+    i = j;
+  }
+}
+
+// bits[w] bit b = (flags[64 w + b] != 0), for the n flags (the last word's
+// bits past n zero).
+inline void pack_bits(const unsigned char* flags, int n, std::uint64_t* bits) {
+  int c = 0;
+#ifdef __AVX512BW__
+  for (; c + 64 <= n; c += 64)
+    bits[c / 64] = _mm512_test_epi8_mask(_mm512_loadu_si512(flags + c), _mm512_set1_epi8(-1));
+#endif
+  for (; c < n; c += 64) {
+    std::uint64_t word = 0;
+    for (int b = 0; b < 64 && c + b < n; ++b) word |= static_cast<std::uint64_t>(flags[c + b] != 0) << b;
+    bits[c / 64] = word;
+  }
+}
+
 }  // namespace
 
 void NeighborGrid::gather(int cell, const Sorted& sorted, Candidates& c) const {
@@ -269,7 +300,7 @@ size_t NeighborGrid::bytes() const {
     scratch += (t.own.capacity() + t.key_of.capacity() + t.count.capacity() + s.index.capacity() + s.start.capacity() +
                 s.next.capacity()) * sizeof(int) +
                (s.x.capacity() + s.y.capacity()) * sizeof(double) + s.read.capacity() +
-               s.held.capacity() + s.across.capacity();
+               s.read_bits.capacity() * sizeof(std::uint64_t) + s.held.capacity() + s.across.capacity();
     for (const Halo& h : t.halo)
       scratch += (h.index.capacity() + h.key.capacity()) * sizeof(int) +
                  (h.x.capacity() + h.y.capacity()) * sizeof(double);
@@ -439,6 +470,7 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     sorted.start.resize(static_cast<size_t>(keys) + 1);
     sorted.next.resize(keys);
     sorted.read.resize(cells);
+    sorted.read_bits.resize(cells / 64 + 1);
     sorted.held.resize(cells);
     sorted.across.resize(cells);
     thread_lists_[t].key_of.resize(n);
@@ -557,7 +589,7 @@ void NeighborGrid::send_halos(int t, int threads, const ParticleBlocks& own, con
   const int* key_of = scratch.key_of.data();
   for (int u = 0; u < threads; ++u) {
     if (u == t) continue;
-    const unsigned char* wants = thread_lists_[u].sorted.read.data();
+    const std::uint64_t* wants = thread_lists_[u].sorted.read_bits.data();
     Halo& h = scratch.halo[u];
     const size_t most = static_cast<size_t>(own.size());
     if (h.index.size() < most) {  // grows only: at most the thread's particles
@@ -568,17 +600,36 @@ void NeighborGrid::send_halos(int t, int threads, const ParticleBlocks& own, con
       h.y.resize(grown);
     }
     int m = 0;
-    for (const auto& [lo, hi] : own.ranges()) {
-      for (int i = lo; i < hi; ++i) {
-        const int key = key_of[i];
-        if (!wants[key < cells ? key : key - cells]) continue;
-        h.index[m] = i;
-        h.key[m] = key;
-        h.x[m] = x[i];
-        h.y[m] = y[i];
-        ++m;
+    const auto send = [&](int i) {
+      h.index[m] = i;
+      h.key[m] = key_of[i];
+      h.x[m] = x[i];
+      h.y[m] = y[i];
+      ++m;
+    };
+    for (int part = 0; part < 2; ++part) {
+      const auto [lo, hi] = own.ranges()[part];
+      const int base = part == 0 ? 0 : cells;  // a key's cell: key - base
+      const auto test = [&](int i) {
+        const int cell = key_of[i] - base;
+        if (wants[cell / 64] >> (cell % 64) & 1) send(i);
+      };
+      // Sixteen at a time: the particles are sorted by cell, so sixteen in
+      // a row mostly lie in cells within two words of the bits, and when
+      // those are zero (most: only cells near another block's are read by
+      // it) none is sent.
+      constexpr int kScan = 16;
+      int i = lo;
+      for (; i + kScan <= hi; i += kScan) {
+        int low = key_of[i], high = low;
+        for (int k = 1; k < kScan; ++k) low = std::min(low, key_of[i + k]), high = std::max(high, key_of[i + k]);
+        low -= base;
+        high -= base;
+        if (high / 64 - low / 64 <= 1 && (wants[low / 64] | wants[high / 64]) == 0) continue;
+        for (int k = 0; k < kScan; ++k) test(i + k);
       }
-      if (lo == own.fluid_lo) h.fluid_end = m;
+      for (; i < hi; ++i) test(i);
+      if (part == 0) h.fluid_end = m;
     }
     h.size = m;
     h.outside = outside;
@@ -598,14 +649,11 @@ void NeighborGrid::sort_read_cells(int t, int threads, const ParticleBlocks& own
   const int* key_of = scratch.key_of.data();
   // The halo thread u sent this one.
   const auto halo_from = [&](int u) -> const Halo& { return thread_lists_[u].halo[t]; };
-  int* count = scratch.count.data();
-  std::fill(count, count + keys, 0);
-  for (const auto& [lo, hi] : own.ranges())
-    for (int i = lo; i < hi; ++i) ++count[key_of[i]];
+  int* count = scratch.count.data();  // its own particles' counts (build_part())
   for (int u = 0; u < threads; ++u) {
     if (u == t) continue;
     const Halo& h = halo_from(u);
-    for (int s = 0; s < h.size; ++s) ++count[h.key[s]];
+    for_key_runs(h.key.data(), 0, h.size, [&](int key, int, int size) { count[key] += size; });
     outside |= h.outside;
   }
   // Each key's slots; keys no row reads have none.
@@ -677,15 +725,25 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     for (int i = own.fluid_lo + 1; i < own.fluid_hi; ++i) descents += key[i] < key[i - 1];
     scratch.descents = descents;
   }
+  // Its particles' counts by key, and on several threads the cells they lie in.
+  const int cells = cell_count();
+  Sorted& sorted = scratch.sorted;
+  int* count = scratch.count.data();
+  unsigned char* held = sorted.held.data();
+  std::fill(count, count + 2 * cells, 0);
+  if (threads > 1) std::fill(held, held + cells, 0);
+  for (int part = 0; part < 2; ++part) {
+    const auto [lo, hi] = own.ranges()[part];
+    const int base = part == 0 ? 0 : cells;  // a key's cell: key - base
+    for_key_runs(key, lo, hi, [&](int k, int, int size) {
+      count[k] += size;
+      if (threads > 1) held[k - base] = 1;
+    });
+  }
   if (threads > 1) {
     // The cells this thread's rows read: the 3x3 blocks of its particles' cells.
-    const int cells = cell_count();
-    Sorted& sorted = scratch.sorted;
-    unsigned char* held = sorted.held.data();
-    std::fill(held, held + cells, 0);
-    for (const auto& [lo, hi] : own.ranges())
-      for (int i = lo; i < hi; ++i) held[key[i] < cells ? key[i] : key[i] - cells] = 1;
     blocks_holding(held, sorted.across.data(), sorted.read.data());
+    pack_bits(sorted.read.data(), cells, sorted.read_bits.data());
     team_barrier();  // every thread's read cells known
     send_halos(t, threads, own, x, y, outside);
     team_barrier();  // every halo sent

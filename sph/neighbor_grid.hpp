@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
@@ -167,12 +168,16 @@ class NeighborGrid {
 
   // Neighbour entries listed by the last build, all rows together.
   size_t pair_count() const { return entries_; }
-  // The slots the rows span: entry j of particle a's row is slot
-  // (row(a).begin - row(0).begin) + j, below entry_span(). With several
-  // threads each thread's rows start where the last build's rows of its
-  // block would leave an eighth to spare, so the span may hold unused slots
-  // between the blocks (no row lists them); arrays of one value per entry
-  // take entry_span() + kOverrun slots.
+  // The list's first slot: entry j of particle a's row is slot
+  // (row(a).begin - first_slot()) + j. Not row(0).begin: with more threads
+  // than fluid particles the first thread's fluid block is empty and
+  // particle 0's rows follow another block's.
+  const int* first_slot() const { return list_.data(); }
+  // The slots the rows span: every row's entries lie in slots below
+  // entry_span(). With several threads each thread's rows start where the
+  // last build's rows of its block would leave an eighth to spare, so the
+  // span may hold unused slots between the blocks (no row lists them);
+  // arrays of one value per entry take entry_span() + kOverrun slots.
   size_t entry_span() const { return span_; }
   // Bytes held by the grid and its lists.
   size_t bytes() const;
@@ -229,8 +234,11 @@ class NeighborGrid {
     DoubleList x, y;  // positions, in their cells' images (the runs' shifts assume them)
     IntList index;    // particle indices
     std::vector<int> start, next;  // each key's first slot; the next free one while sorting
-    std::vector<unsigned char> read;  // per cell: whether the rows read it (several threads)
-    std::vector<unsigned char> held, across;  // per cell: blocks_holding()'s input and scratch
+    std::vector<unsigned char> held, across, read;  // per cell: blocks_holding()'s input, scratch, output
+    // read[] a bit a cell (cell c: bit c % 64 of word c / 64), which the
+    // other threads test their particles against: an eighth of the lines
+    // to fetch from this thread's core.
+    std::vector<std::uint64_t> read_bits;
   };
   // A thread's particles in the cells another thread's rows read, in index
   // order, its fluid ones [0, fluid_end), then its boundary ones [fluid_end,

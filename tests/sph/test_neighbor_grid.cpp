@@ -170,7 +170,8 @@ size_t expect_reference_rows(const sph::Box& box, const sph::NeighborGrid& grid,
     EXPECT_EQ(r.fluid_end - r.begin, splits[a]) << "row " << a << ", " << where;
     for (int k = 0; k < sph::NeighborGrid::kOverrun; ++k)  // loops in blocks read past any row's end
       EXPECT_TRUE(r.end[k] >= 0 && r.end[k] < x.size()) << "row " << a << ", " << k << " past its end, " << where;
-    EXPECT_LE(static_cast<size_t>(r.end - grid.row(0).begin), grid.entry_span()) << "row " << a << ", " << where;
+    EXPECT_GE(r.begin - grid.first_slot(), 0) << "row " << a << ", " << where;
+    EXPECT_LE(static_cast<size_t>(r.end - grid.first_slot()), grid.entry_span()) << "row " << a << ", " << where;
     total += rows[a].size();
   }
   return total;
@@ -284,6 +285,33 @@ TEST(NeighborGrid, RowsInTheFixedOrderWhenTheListGrowsOrShrinks) {
       last = total;
     }
   }
+  omp_set_num_threads(1);
+}
+
+// Fewer particles than threads, no fluid or no boundary ones: threads whose
+// blocks are empty still take part in the halo swap, and every row is the
+// reference's.
+TEST(NeighborGrid, RowsInTheFixedOrderWithEmptyBlocks) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 1.0; box.y0 = 0; box.y1 = 1.0;
+  box.periodic_x = true;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int n : {1, 2, 3, 7, 40})
+    for (int fluid : {0, n / 2, n}) {
+      Eigen::ArrayXd x(n), y(n);
+      for (int i = 0; i < n; ++i) { x[i] = u(rng); y[i] = 0.5 * u(rng); }  // half the cells hold none
+      for (int threads : {1, 2, 3, 4}) {
+        omp_set_num_threads(threads);
+        sph::NeighborGrid grid(box, 0.3);
+        const std::string where = std::to_string(n) + " particles, " + std::to_string(fluid) + " fluid, " +
+                                  std::to_string(threads) + " threads";
+        grid.build(x, y, fluid);
+        EXPECT_EQ(grid.pair_count(), expect_reference_rows(box, grid, x, y, fluid, where));
+        grid.build(x, y, fluid);  // again, on the buffers the first build sized
+        EXPECT_EQ(grid.pair_count(), expect_reference_rows(box, grid, x, y, fluid, where + ", rebuilt"));
+      }
+    }
   omp_set_num_threads(1);
 }
 
