@@ -22,7 +22,10 @@
 //                         skin, timed right after each fifth of the timed
 //                         steps on its positions, so in the same minutes as
 //                         the steps, from the fifth the peak memory is read
-//                         in on (the fastest of those) / time of one
+//                         in on (the fastest of those; before each rebuild
+//                         the positions are written afresh on the threads
+//                         the integrator writes them on, as in a run, and
+//                         that copy is not timed) / time of one
 //                         step without a rebuild (the mean over the timed
 //                         steps that did not rebuild, fastest fifth)
 //   rebuild share = rebuilds / step x one rebuild / step: the time the run

@@ -1,7 +1,7 @@
 // Cell-linked list: particles binned into square cells no smaller than the
 // list radius, so all neighbours of a particle lie in its 3x3 block of
-// cells. build() sorts particles into cells (counting sort, O(N) on each
-// thread, stable) and then records each particle's neighbours within the
+// cells. build() sorts particles into cells (counting sort, O(N) over the
+// threads, stable) and then records each particle's neighbours within the
 // support once, so the density, boundary and force passes walk short lists
 // instead of testing every candidate in nine cells three times. Lists reach
 // `support + skin` (Verlet lists) and update() rebuilds them only once some
@@ -27,7 +27,7 @@
 // particles' positions and the halos, which the block boundaries size,
 // and the sort's work shrinks with more threads. It writes its rows
 // straight into their place in the list, sized from the last build, so no
-// rows are copied (see entry_span()) (docs/performance.md).
+// rows are copied (see entry_span()). (docs/performance.md, "Halos".)
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
