@@ -687,15 +687,15 @@ void NeighborGrid::sort_read_cells(int t, int threads, const ParticleBlocks& own
     ys[s] = yi;
     return s;
   };
-  for (const bool fluid_part : {true, false})
+  for (int part = 0; part < 2; ++part)
     for (int u = 0; u < threads; ++u) {
       if (u == t) {
-        const int lo = fluid_part ? own.fluid_lo : own.boundary_lo, hi = fluid_part ? own.fluid_hi : own.boundary_hi;
+        const auto [lo, hi] = own.ranges()[part];
         for (int i = lo; i < hi; ++i) slot_of_[i] = place(i, key_of[i], x[i], y[i]);
         continue;
       }
       const Halo& h = halo_from(u);
-      const int from = fluid_part ? 0 : h.fluid_end, to = fluid_part ? h.fluid_end : h.size;
+      const int from = part == 0 ? 0 : h.fluid_end, to = part == 0 ? h.fluid_end : h.size;
       for (int s = from; s < to; ++s) place(h.index[s], h.key[s], h.x[s], h.y[s]);
     }
   // The sorted positions in their cells' images (the runs' shifts assume them).
