@@ -27,7 +27,8 @@
 // particles' positions and the halos, which the block boundaries size,
 // and the sort's work shrinks with more threads. It writes its rows
 // straight into their place in the list, sized from the last build, so no
-// rows are copied (see entry_span()). (docs/performance.md, "Halos".)
+// rows are copied (see entry_span()). (docs/performance.md, "Halos, and
+// the rebuild timed on fresh positions".)
 //
 // Particles [0, fluid) are fluid, the rest boundary. A fluid particle's row
 // lists its fluid neighbours first, then its boundary neighbours, so the pair
@@ -329,7 +330,7 @@ class NeighborGrid {
   // its runs cover) has held[] set; `across` is scratch of a cell each.
   void blocks_holding(const unsigned char* held, unsigned char* across, unsigned char* read) const;
   // Thread t's particles `own` in the cells each other thread's rows read
-  // (their Sorted::read, complete) into its halos for them.
+  // (their Sorted::read_bits, complete) into its halos for them.
   void send_halos(int t, int threads, const ParticleBlocks& own, const double* x, const double* y, bool outside);
   // The Sorted of thread t, whose particles are `own`, from its keys and
   // the halos the other threads sent it.
