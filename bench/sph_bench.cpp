@@ -236,7 +236,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     // rebuild reads them from the cores that wrote them, as in the run.
     sph::NeighborGrid grid(sim.setup().box, sim.support(), sim.neighbor_skin() / sim.support());
     Eigen::ArrayXd bx = P.x, by = P.y;
-    const auto drift = [&] {
+    const auto rewrite_positions = [&] {
       sph::for_particle_blocks(P.fluid, N, [&](int lo, int hi) {
         for (int i = lo; i < hi; ++i) bx[i] = P.x[i], by[i] = P.y[i];
       });
@@ -246,7 +246,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
     int builds = 0;
     double built_s = 0.0;
     while (seconds_since(tb) < 0.04 * budget_s || builds < 2) {
-      drift();
+      rewrite_positions();
       const auto t1 = Clock::now();
       grid.build(bx, by, P.fluid);
       built_s += seconds_since(t1);
