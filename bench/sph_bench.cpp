@@ -44,7 +44,14 @@
 //
 //   build/bin/sph_bench [--sizes 2e3,1e4,1e5,1e6] [--threads 1,2] [--seconds 3]
 //                       [--case NAME] [--shuffle] [--skin adaptive|FRACTION]
-//                       [--set key=value]...
+//                       [--phases] [--set key=value]...
+// --phases prints a table of where the forced rebuilds' time goes (the
+// timing of "one rebuild / step"), a row a thread, in us per rebuild: each
+// phase of NeighborGrid::build() on that thread (NeighborGrid::BuildPhase;
+// "wait" the barrier after the phase before it), summed over the forced
+// rebuilds of all five segments / their number; all phases = their sum;
+// whole rebuild = the wall time of those rebuilds / their number (the
+// phases and what build() does outside its parallel region).
 // --skin replays every timed step's positions through a second neighbour grid
 // with that skin (NeighborGrid::Skin; the run itself keeps its sph.skin)
 // and prints a second table:
@@ -145,6 +152,18 @@ struct Row {
   long reorders = 0;  // during the timed steps
   char integrator[16] = {};
   char order[8] = {};
+  // --phases: the forced rebuilds' phase times (all segments) and their wall time.
+  sph::PhaseTimes phases;
+  double forced_s = 0;
+};
+
+// What every measurement of a run of sph_bench shares.
+struct Options {
+  double budget_s = 3.0;
+  bool shuffle = false;
+  std::optional<sph::NeighborGrid::Skin> replay_skin;
+  std::vector<std::string> overrides;
+  bool phases = false;
 };
 
 // Puts the fluid particles in a random order (through restore(), as a
@@ -163,13 +182,14 @@ void shuffle_fluid(sph::Simulation& sim) {
   sim.restore(s);
 }
 
-Row measure(const std::string& name, double n, int threads, double budget_s, bool shuffle,
-            const std::optional<sph::NeighborGrid::Skin>& replay_skin,
-            const std::vector<std::string>& overrides) {
+Row measure(const std::string& name, double n, int threads, const Options& options) {
+  const double budget_s = options.budget_s;
+  const bool shuffle = options.shuffle;
+  const auto& replay_skin = options.replay_skin;
   omp_set_num_threads(threads);
   Row r;
   r.baseline_bytes = static_cast<double>(resident_bytes());
-  sph::Config config = sized_config(name, n, overrides);
+  sph::Config config = sized_config(name, n, options.overrides);
   config.time.t_end = 1e30;  // the budget ends the timed loop, not the case
   if (shuffle) config.sph.reorder_every = 0;
   sph::Simulation sim(config);
@@ -242,6 +262,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
       });
     };
     grid.build(bx, by, P.fluid);  // sizes its buffers
+    if (options.phases) grid.time_phases(&r.phases);
     const auto tb = Clock::now();
     int builds = 0;
     double built_s = 0.0;
@@ -253,6 +274,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
       ++builds;
     }
     r.build_s = std::min(r.build_s, built_s / builds);
+    r.forced_s += built_s;
   }
   r.rebuilds = sim.neighbor_list_builds() - builds0;
   r.reorders = sim.reorders() - reorders0;
@@ -309,9 +331,7 @@ Row measure(const std::string& name, double n, int threads, double budget_s, boo
 }
 
 // Runs measure() in a child process; returns false if it failed.
-bool measure_in_child(const std::string& name, double n, int threads, double budget_s, bool shuffle,
-                      const std::optional<sph::NeighborGrid::Skin>& replay_skin,
-                      const std::vector<std::string>& overrides, Row& row) {
+bool measure_in_child(const std::string& name, double n, int threads, const Options& options, Row& row) {
   int fds[2];
   if (pipe(fds) != 0) return false;
   const pid_t pid = fork();
@@ -320,7 +340,7 @@ bool measure_in_child(const std::string& name, double n, int threads, double bud
     close(fds[0]);
     int code = 0;
     try {
-      const Row r = measure(name, n, threads, budget_s, shuffle, replay_skin, overrides);
+      const Row r = measure(name, n, threads, options);
       code = write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r) ? 0 : 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sph_bench: %s: %s\n", name.c_str(), e.what());
@@ -336,26 +356,49 @@ bool measure_in_child(const std::string& name, double n, int threads, double bud
   return got && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+// The --phases table's rows of one measurement: each thread's time in each
+// phase of the forced rebuilds, and the whole rebuild, in us per rebuild.
+void add_phase_rows(const std::string& name, const Row& r, std::vector<std::string>& rows) {
+  const sph::PhaseTimes& p = r.phases;
+  if (p.calls == 0) return;
+  for (int t = 0; t < std::min(p.threads, sph::PhaseTimes::kThreads); ++t) {
+    std::string line = "| " + name + " | " + std::to_string(r.particles) + " | " + std::to_string(r.threads) + " | " +
+                       std::to_string(t) + " |";
+    double all = 0;
+    char cell[32];
+    for (int k = 0; k < sph::NeighborGrid::kBuildPhases; ++k) {
+      all += p.seconds[t][k];
+      std::snprintf(cell, sizeof cell, " %.1f |", 1e6 * p.seconds[t][k] / p.calls);
+      line += cell;
+    }
+    std::snprintf(cell, sizeof cell, " %.1f | %.1f |\n", 1e6 * all / p.calls, 1e6 * r.forced_s / p.calls);
+    rows.push_back(line + cell);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<double> sizes{2e3, 1e4, 1e5, 1e6};
   std::vector<double> threads{1, static_cast<double>(omp_get_num_procs())};
-  double budget = 3.0;
   std::vector<std::string> cases{"poiseuille", "cylinder_lattice_re003"};
+  Options options;
   // regularisation=none: the lattice case file ships the transport velocity
   // since issue 11; the tables of docs/performance.md time the bare pair loop.
-  std::vector<std::string> overrides{"sph.h_over_dx=1", "time.integrator=leapfrog", "sph.regularisation=none"};
-  bool shuffle = false;
-  std::optional<sph::NeighborGrid::Skin> replay_skin;
+  options.overrides = {"sph.h_over_dx=1", "time.integrator=leapfrog", "sph.regularisation=none"};
+  auto& overrides = options.overrides;
+  auto& replay_skin = options.replay_skin;
   for (int i = 1; i < argc; i += 2) {
     const bool has_value = i + 1 < argc;
     if (!std::strcmp(argv[i], "--shuffle")) {
-      shuffle = true;
+      options.shuffle = true;
       --i;  // a flag: no value
+    } else if (!std::strcmp(argv[i], "--phases")) {
+      options.phases = true;
+      --i;
     } else if (has_value && !std::strcmp(argv[i], "--sizes")) sizes = parse_list(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
-    else if (has_value && !std::strcmp(argv[i], "--seconds")) budget = std::stod(argv[i + 1]);
+    else if (has_value && !std::strcmp(argv[i], "--seconds")) options.budget_s = std::stod(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
     else if (has_value && !std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--skin")) {
@@ -370,7 +413,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME] "
-                   "[--shuffle] [--skin adaptive|FRACTION] [--set key=value]...\n");
+                   "[--shuffle] [--skin adaptive|FRACTION] [--phases] [--set key=value]...\n");
       return 2;
     }
   }
@@ -386,12 +429,12 @@ int main(int argc, char** argv) {
               "| publish / step |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
-  std::vector<std::string> replay_rows;
+  std::vector<std::string> replay_rows, phase_rows;
   for (const auto& name : cases)
     for (double n : sizes)
       for (double t : threads) {
         Row r;
-        if (!measure_in_child(name, n, static_cast<int>(t), budget, shuffle, replay_skin, overrides, r)) {
+        if (!measure_in_child(name, n, static_cast<int>(t), options, r)) {
           std::fprintf(stderr, "sph_bench: %s at %g particles, %g threads failed\n", name.c_str(), n, t);
           ++failures;
           continue;
@@ -416,12 +459,21 @@ int main(int argc, char** argv) {
                         (r.quiet_step_s * r.replay_entries / r.run_entries + r.replay_s) / r.step_s);
           replay_rows.push_back(line);
         }
+        if (options.phases) add_phase_rows(name, r, phase_rows);
       }
   if (replay_skin) {
     std::printf("\n| case | particles | threads | replay skin | its skin at the end / support | rebuilds / step "
                 "| entries / run's | grid time / step | est. step / run's |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& line : replay_rows) std::fputs(line.c_str(), stdout);
+  }
+  if (options.phases) {
+    std::printf("\n| case | particles | threads | thread |");
+    for (const char* phase : sph::NeighborGrid::kBuildPhaseNames) std::printf(" %s |", phase);
+    std::printf(" all phases | whole rebuild |\n|---|---|---|---|");
+    for (int p = 0; p < sph::NeighborGrid::kBuildPhases + 2; ++p) std::printf("---|");
+    std::printf("\n");
+    for (const auto& line : phase_rows) std::fputs(line.c_str(), stdout);
   }
   return failures ? 1 : 0;
 }

@@ -501,6 +501,10 @@ void NeighborGrid::build(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, int f
     if (t == 0) threads = team_size;
     build_part(x.data(), y.data(), n, fluid, previous, t, team_size);
   });
+  if (phases_) {
+    ++phases_->calls;
+    phases_->threads = std::max(phases_->threads, threads);
+  }
   split_n_ = n;
   split_fluid_ = fluid;
   split_threads_ = threads;
@@ -709,6 +713,7 @@ void NeighborGrid::sort_read_cells(int t, int threads, const ParticleBlocks& own
 // the particles its rows read, then those rows, in their place in the list.
 void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid, size_t previous, int t,
                               int threads) {
+  PhaseClock clock(phases_, t);
   const ParticleBlocks own = particle_blocks(fluid, n, t, threads);
   ThreadScratch& scratch = thread_lists_[t];
   int* key = scratch.key_of.data();
@@ -725,6 +730,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     for (int i = own.fluid_lo + 1; i < own.fluid_hi; ++i) descents += key[i] < key[i - 1];
     scratch.descents = descents;
   }
+  clock.mark(kKeys);
   // Its particles' counts by key, and on several threads the cells they lie in.
   const int cells = cell_count();
   Sorted& sorted = scratch.sorted;
@@ -740,15 +746,21 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
       if (threads > 1) held[k - base] = 1;
     });
   }
+  clock.mark(kCounts);
   if (threads > 1) {
     // The cells this thread's rows read: the 3x3 blocks of its particles' cells.
     blocks_holding(held, sorted.across.data(), sorted.read.data());
     pack_bits(sorted.read.data(), cells, sorted.read_bits.data());
+    clock.mark(kReadCells);
     team_barrier();  // every thread's read cells known
+    clock.mark(kWaitReadCells);
     send_halos(t, threads, own, x, y, outside);
+    clock.mark(kHalos);
     team_barrier();  // every halo sent
+    clock.mark(kWaitHalos);
   }
   sort_read_cells(t, threads, own, x, y, outside);
+  clock.mark(kSort);
 
   // The block's rows in its place (one thread: the whole list, growing it
   // as need be), else, if they outgrow it, in the thread's own buffer.
@@ -762,6 +774,7 @@ void NeighborGrid::build_part(const double* x, const double* y, int n, int fluid
     build_rows(scratch, scratch.own, 0, scratch.own.size(), true, own, fluid);
     scratch.in_own = true;
   }
+  clock.mark(kRows);
 }
 
 // Rows of the particles `own`: the fluid part over the candidates' fluid

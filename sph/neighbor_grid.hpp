@@ -38,6 +38,7 @@
 
 #include "sph/domain.hpp"
 #include "sph/parallel.hpp"
+#include "sph/phase_clock.hpp"
 
 #include <Eigen/Core>
 
@@ -187,6 +188,16 @@ class NeighborGrid {
   int cell_index(double x, double y) const { return cell_of(x, y); }
   int cell_count() const { return nx_ * ny_; }
 
+  // The phases of build() on each thread, in order (the waits and the
+  // halos only on several threads; what build() does outside its
+  // parallel region is in none).
+  enum BuildPhase { kKeys, kCounts, kReadCells, kWaitReadCells, kHalos, kWaitHalos, kSort, kRows, kBuildPhases };
+  static constexpr std::array<const char*, kBuildPhases> kBuildPhaseNames{
+      "keys", "counts", "cells read", "wait", "halos", "wait", "sort", "rows"};
+  // Adds every later build()'s phase times to *times, thread by thread
+  // (nullptr: stops), for benchmarks (sph_bench --phases).
+  void time_phases(PhaseTimes* times) { phases_ = times; }
+
   double support() const { return support_; }
   // The skin of the current lists [m].
   double skin() const { return skin_; }
@@ -294,6 +305,7 @@ class NeighborGrid {
   IntList building_;             // the list a build writes (then swapped with list_)
   IntList list_;
   std::vector<ThreadScratch> thread_lists_;
+  PhaseTimes* phases_ = nullptr;  // time_phases()
 
   // The cell holding (x, y), a position along a periodic side outside the
   // box (or on its upper edge) belonging to the cell the box length(s) bring

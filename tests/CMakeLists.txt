@@ -14,7 +14,7 @@ function(sphlcm_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir sph node solver_node monitor_node logger_node dashboard_node launcher integration tools reliability docs)
+foreach(dir sph node solver_node monitor_node logger_node dashboard_node launcher integration tools bench reliability docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST SPHLCM_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -312,6 +313,58 @@ TEST(NeighborGrid, RowsInTheFixedOrderWithEmptyBlocks) {
         EXPECT_EQ(grid.pair_count(), expect_reference_rows(box, grid, x, y, fluid, where + ", rebuilt"));
       }
     }
+  omp_set_num_threads(1);
+}
+
+// time_phases(): every build while attached adds each thread's phase
+// times, which lie within the builds' wall time, with the rows and (on
+// several threads) the halo swap among them; the lists are the untimed
+// grid's; detached, the times stay as they were.
+TEST(NeighborGrid, PhaseTimesAddUpWithinTheBuilds) {
+  sph::Box box;
+  box.x0 = 0; box.x1 = 2.0; box.y0 = 0; box.y1 = 1.5;
+  box.periodic_x = box.periodic_y = true;
+  const int n = 3000, fluid = 2500;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
+  Eigen::ArrayXd x(n), y(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); }
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const std::string where = std::to_string(threads) + " threads";
+    sph::NeighborGrid timed(box, 0.1), plain(box, 0.1);
+    sph::PhaseTimes times;
+    timed.time_phases(&times);
+    const int builds = 5;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < builds; ++k) timed.build(x, y, fluid);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    plain.build(x, y, fluid);
+    ASSERT_EQ(times.calls, builds) << where;
+    ASSERT_EQ(times.threads, threads) << where;
+    for (int t = 0; t < threads; ++t) {
+      double sum = 0;
+      for (int p = 0; p < sph::NeighborGrid::kBuildPhases; ++p) {
+        EXPECT_GE(times.seconds[t][p], 0.0) << where << ", thread " << t << ", phase " << p;
+        sum += times.seconds[t][p];
+      }
+      EXPECT_GT(times.seconds[t][sph::NeighborGrid::kRows], 0.0) << where << ", thread " << t;
+      EXPECT_EQ(times.seconds[t][sph::NeighborGrid::kHalos] > 0.0, threads > 1) << where << ", thread " << t;
+      EXPECT_LE(sum, wall) << where << ", thread " << t;
+    }
+    for (int t = threads; t < sph::PhaseTimes::kThreads; ++t)
+      for (double s : times.seconds[t]) EXPECT_EQ(s, 0.0) << where << ", untimed thread " << t;
+    ASSERT_EQ(timed.pair_count(), plain.pair_count()) << where;
+    for (int a = 0; a < n; ++a) {
+      const auto r = timed.row(a), q = plain.row(a);
+      ASSERT_TRUE(std::equal(r.begin, r.end, q.begin, q.end)) << where << ", row " << a;
+    }
+    const sph::PhaseTimes before = times;
+    timed.time_phases(nullptr);
+    timed.build(x, y, fluid);
+    EXPECT_EQ(times.calls, before.calls) << where;
+    EXPECT_EQ(times.seconds, before.seconds) << where;
+  }
   omp_set_num_threads(1);
 }
 
