@@ -386,8 +386,6 @@ int main(int argc, char** argv) {
   // regularisation=none: the lattice case file ships the transport velocity
   // since issue 11; the tables of docs/performance.md time the bare pair loop.
   options.overrides = {"sph.h_over_dx=1", "time.integrator=leapfrog", "sph.regularisation=none"};
-  auto& overrides = options.overrides;
-  auto& replay_skin = options.replay_skin;
   for (int i = 1; i < argc; i += 2) {
     const bool has_value = i + 1 < argc;
     if (!std::strcmp(argv[i], "--shuffle")) {
@@ -400,7 +398,7 @@ int main(int argc, char** argv) {
     else if (has_value && !std::strcmp(argv[i], "--threads")) threads = parse_list(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--seconds")) options.budget_s = std::stod(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--case")) cases = {argv[i + 1]};
-    else if (has_value && !std::strcmp(argv[i], "--set")) overrides.push_back(argv[i + 1]);
+    else if (has_value && !std::strcmp(argv[i], "--set")) options.overrides.push_back(argv[i + 1]);
     else if (has_value && !std::strcmp(argv[i], "--skin")) {
       sph::NeighborGrid::Skin skin;
       if (!std::strcmp(argv[i + 1], "adaptive")) skin.adaptive = true;
@@ -409,7 +407,7 @@ int main(int argc, char** argv) {
                      argv[i + 1]);
         return 2;
       }
-      replay_skin = skin;
+      options.replay_skin = skin;
     } else {
       std::fprintf(stderr,
                    "usage: sph_bench [--sizes a,b,..] [--threads 1,2] [--seconds S] [--case NAME] "
@@ -418,7 +416,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    for (const auto& name : cases) sized_config(name, sizes.front(), overrides);  // bad --set: fail now
+    for (const auto& name : cases) sized_config(name, sizes.front(), options.overrides);  // bad --set: fail now
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph_bench: %s\n", e.what());
     return 2;
@@ -450,10 +448,10 @@ int main(int argc, char** argv) {
                     100 * static_cast<double>(r.reorders) / r.steps * r.reorder_s / r.step_s,
                     100 * r.publish_s / (r.step_s * r.state_every));
         std::fflush(stdout);
-        if (replay_skin) {
+        if (options.replay_skin) {
           char line[512];
           std::snprintf(line, sizeof line, "| %s | %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(),
-                        r.particles, r.threads, replay_skin->adaptive ? "adaptive" : "fixed", r.replay_skin,
+                        r.particles, r.threads, options.replay_skin->adaptive ? "adaptive" : "fixed", r.replay_skin,
                         static_cast<double>(r.replay_rebuilds) / r.steps, r.replay_entries / r.run_entries,
                         r.replay_s / r.quiet_step_s,
                         (r.quiet_step_s * r.replay_entries / r.run_entries + r.replay_s) / r.step_s);
@@ -461,7 +459,7 @@ int main(int argc, char** argv) {
         }
         if (options.phases) add_phase_rows(name, r, phase_rows);
       }
-  if (replay_skin) {
+  if (options.replay_skin) {
     std::printf("\n| case | particles | threads | replay skin | its skin at the end / support | rebuilds / step "
                 "| entries / run's | grid time / step | est. step / run's |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");

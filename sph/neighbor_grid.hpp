@@ -194,6 +194,7 @@ class NeighborGrid {
   enum BuildPhase { kKeys, kCounts, kReadCells, kWaitReadCells, kHalos, kWaitHalos, kSort, kRows, kBuildPhases };
   static constexpr std::array<const char*, kBuildPhases> kBuildPhaseNames{
       "keys", "counts", "cells read", "wait", "halos", "wait", "sort", "rows"};
+  static_assert(kBuildPhases <= PhaseTimes::kPhases, "PhaseTimes holds every phase of build()");
   // Adds every later build()'s phase times to *times, thread by thread
   // (nullptr: stops), for benchmarks (sph_bench --phases).
   void time_phases(PhaseTimes* times) { phases_ = times; }

@@ -17,8 +17,6 @@ struct PhaseTimes {
   std::array<std::array<double, kPhases>, kThreads> seconds{};
   long calls = 0;
   int threads = 0;  // the most threads a call had
-
-  void clear() { *this = PhaseTimes{}; }
 };
 
 // One thread's clock through one call of the region: mark(p) adds the
